@@ -1,0 +1,140 @@
+#pragma once
+/// @file
+/// The particle store: one array per field (structure of arrays), stable ids, optional fields.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "clog/core/vec3.hpp"
+
+namespace clog {
+
+class BinaryWriter;
+class BinaryReader;
+
+/// State flags of a particle; several may be set at once (a deposited particle is also in contact).
+enum ParticleFlag : std::uint8_t {
+  flag_free = 0,            ///< no flag set: moving freely
+  flag_in_contact = 1u << 0,  ///< touching another particle or a wall
+  flag_deposited = 1u << 1,   ///< captured (held on a fiber or on the cake)
+  flag_left_domain = 1u << 2, ///< crossed an open face; removed at the end of the step
+};
+
+/// Fields that are allocated only when an effect asks for them (DESIGN.md "Particle store").
+enum class OptionalField : std::uint8_t {
+  charge = 1u << 0,       ///< electric charge q, C
+  torque = 1u << 1,       ///< torque accumulator, N·m (needed by any effect that spins particles)
+  orientation = 1u << 2,  ///< unit quaternion, integrated from the angular velocity
+};
+
+/// A set of OptionalField values.
+class FieldSet {
+ public:
+  constexpr FieldSet() = default;
+  constexpr FieldSet(OptionalField f) : bits_(static_cast<std::uint8_t>(f)) {}  // NOLINT: implicit
+  constexpr FieldSet operator|(FieldSet o) const { return FieldSet(std::uint8_t(bits_ | o.bits_)); }
+  constexpr bool contains(OptionalField f) const { return bits_ & static_cast<std::uint8_t>(f); }
+  constexpr std::uint8_t bits() const { return bits_; }
+
+ private:
+  constexpr explicit FieldSet(std::uint8_t b) : bits_(b) {}
+  std::uint8_t bits_ = 0;
+};
+constexpr FieldSet operator|(OptionalField a, OptionalField b) { return FieldSet(a) | b; }
+
+/// Everything needed to create one spherical particle (SI units).
+struct NewParticle {
+  Vec3 position = Vec3::Zero();          ///< centre, m
+  Vec3 velocity = Vec3::Zero();          ///< m/s
+  Vec3 angular_velocity = Vec3::Zero();  ///< rad/s
+  double radius = 0.0;                   ///< m, > 0
+  double density = 0.0;                  ///< kg/m³, > 0
+  double charge = 0.0;                   ///< C; stored only if the charge field is enabled
+};
+
+/// Structure-of-arrays store of spherical particles.
+///
+/// Index i addresses particle i in every array; indices change when particles are removed or
+/// re-sorted, the id never does (history and output key on ids). Mass and moment of inertia follow
+/// from radius and density: m = 4/3 π r³ ρ, I = 2/5 m r² (solid sphere).
+///
+/// Forward compatibility with domain decomposition: particles [0, size()) are owned; ghost copies
+/// from neighbouring subdomains will be appended after them, so loops that update state run over
+/// size() and never over the arrays' capacity.
+class ParticleStore {
+ public:
+  /// Number of owned particles.
+  std::size_t size() const { return id_.size(); }
+  bool empty() const { return id_.empty(); }
+
+  /// Adds a particle after validating it (clog::Error on a non-positive radius or density or a
+  /// non-finite vector); returns its stable id.
+  std::uint64_t add(const NewParticle& p);
+
+  /// Removes particle i; the last particle takes its index.
+  void remove(std::size_t i);
+  /// Removes every particle whose flags contain `flag`; keeps the order of the others.
+  std::size_t remove_flagged(std::uint8_t flag);
+  /// Reorders every array so that new index k holds old particle order[k] (a permutation).
+  void permute(std::span<const std::uint32_t> order);
+
+  /// Allocates optional fields (idempotent; existing particles get zero charge/torque and the
+  /// identity orientation).
+  void enable(FieldSet fields);
+  bool has(OptionalField f) const { return enabled_.contains(f); }
+  FieldSet enabled_fields() const { return enabled_; }
+
+  /// Counter bumped by every add/remove/permute; lets caches (neighbour lists, force caches) see
+  /// that indices changed.
+  std::uint64_t layout_version() const { return layout_version_; }
+  /// The id the next added particle receives.
+  std::uint64_t next_id() const { return next_id_; }
+
+  // --- fields; spans over [0, size()) ---
+  std::span<Vec3> position() { return position_; }
+  std::span<const Vec3> position() const { return position_; }
+  std::span<Vec3> velocity() { return velocity_; }
+  std::span<const Vec3> velocity() const { return velocity_; }
+  std::span<Vec3> angular_velocity() { return angular_velocity_; }
+  std::span<const Vec3> angular_velocity() const { return angular_velocity_; }
+  std::span<Vec3> force() { return force_; }  ///< N, accumulated by the effects
+  std::span<const Vec3> force() const { return force_; }
+  std::span<Vec3> torque() { return torque_; }  ///< N·m; empty unless enabled
+  std::span<const Vec3> torque() const { return torque_; }
+  std::span<const double> radius() const { return radius_; }          ///< m
+  std::span<const double> mass() const { return mass_; }              ///< kg
+  std::span<const double> inertia() const { return inertia_; }        ///< kg·m²
+  std::span<double> charge() { return charge_; }                      ///< C; empty unless enabled
+  std::span<const double> charge() const { return charge_; }
+  std::span<Eigen::Quaterniond> orientation() { return orientation_; }  ///< empty unless enabled
+  std::span<const Eigen::Quaterniond> orientation() const { return orientation_; }
+  std::span<const std::uint64_t> id() const { return id_; }
+  std::span<std::uint8_t> flags() { return flags_; }
+  std::span<const std::uint8_t> flags() const { return flags_; }
+
+  /// Largest radius currently stored (0 when empty).
+  double max_radius() const;
+
+  /// Serialises every array (checkpoints).
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
+
+ private:
+  template <class F>
+  void for_each_array(F&& f);
+
+  std::vector<Vec3> position_, velocity_, angular_velocity_, force_, torque_;
+  std::vector<double> radius_, mass_, inertia_, charge_;
+  std::vector<Eigen::Quaterniond> orientation_;
+  std::vector<std::uint64_t> id_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<std::uint32_t> kept_;  // scratch of remove_flagged
+  FieldSet enabled_;
+  std::uint64_t next_id_ = 0;
+  std::uint64_t layout_version_ = 0;
+};
+
+}  // namespace clog

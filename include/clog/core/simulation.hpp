@@ -1,0 +1,105 @@
+#pragma once
+/// @file
+/// A scene composed of particles, a domain, walls, effects and an inlet, advanced in time.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "clog/core/domain.hpp"
+#include "clog/core/effect.hpp"
+#include "clog/core/effect_scheduler.hpp"
+#include "clog/core/inlet_injector.hpp"
+#include "clog/core/neighbor_list.hpp"
+#include "clog/core/outlet.hpp"
+#include "clog/core/particle_store.hpp"
+#include "clog/core/progress.hpp"
+#include "clog/core/timer_table.hpp"
+#include "clog/core/wall.hpp"
+
+namespace clog {
+
+/// Numerical settings of a Simulation.
+struct SimulationParams {
+  double time_step = 0.0;  ///< particle time step Δt_p, s (> 0)
+  /// Verlet skin of the neighbour list, m; 0 picks 0.2 × the largest radius at the first build.
+  double neighbor_skin = 0.0;
+  /// Re-sort the store by neighbour cell every k-th neighbour build (0: never). Sorting makes the
+  /// pair loops cache-friendly; indices change, ids do not.
+  int sort_every_builds = 10;
+};
+
+/// The particle side of a scene (DESIGN.md "One coupled step", step 2): particles in a domain with
+/// walls, a set of effects, an optional inlet; each step() is one velocity-Verlet step
+/// (clog/core/integrator.hpp) with injection at the inlet and removal at open faces.
+///
+/// Only what the scene registers exists: no neighbour list unless an effect needs neighbours, no
+/// inlet unless set_inlet() was called, one timer line per registered effect.
+///
+/// Usage: construct, add particles / walls / effects / an inlet, then step() or run_until().
+class Simulation {
+ public:
+  Simulation(const Domain& domain, const SimulationParams& params);
+
+  /// Adds a particle; clog::Error if it lies outside the domain along an open axis or is invalid.
+  std::uint64_t add_particle(const NewParticle& p);
+  /// Adds a wall after checking it fits the domain.
+  const Wall& add_wall(std::unique_ptr<Wall> wall);
+  /// Registers an effect (see clog::Effect); returns a reference to it.
+  Effect& add_effect(std::unique_ptr<Effect> effect);
+  template <class E, class... Args>
+  E& add_effect(Args&&... args) {
+    return static_cast<E&>(add_effect(std::make_unique<E>(std::forward<Args>(args)...)));
+  }
+  /// Installs an inlet; it injects every `every_steps` steps the particles of that interval.
+  void set_inlet(const InletParams& params, int every_steps = 1);
+
+  /// Advances one time step.
+  void step();
+  /// Steps until time() >= end_time (at most one step past it), reporting progress if given.
+  void run_until(double end_time, ProgressReporter* progress = nullptr);
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return step_; }
+  double time_step() const { return params_.time_step; }
+  /// Smallest stable step the effects ask for (nullopt if none limits it).
+  std::optional<double> stable_time_step() const { return effects_.stable_time_step(particles_); }
+
+  ParticleStore& particles() { return particles_; }
+  const ParticleStore& particles() const { return particles_; }
+  const Domain& domain() const { return domain_; }
+  std::span<const std::unique_ptr<Wall>> walls() const { return walls_; }
+  const EffectScheduler& effects() const { return effects_; }
+  const NeighborList* neighbors() const { return neighbors_ ? &*neighbors_ : nullptr; }
+  const InletInjector* inlet() const { return inlet_ ? &*inlet_ : nullptr; }
+  const OutletCounter& outlet() const { return outlet_; }
+  const TimerTable& timers() const { return timers_; }
+  TimerTable& timers() { return timers_; }
+
+  /// The complete dynamic state (time, particles, forces, neighbour list, inlet, effects): what a
+  /// checkpoint holds. load() expects a Simulation composed the same way (same domain, effects).
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
+
+ private:
+  void update_neighbors();
+  void compute_forces(double t, std::uint64_t step);
+
+  Domain domain_;
+  SimulationParams params_;
+  ParticleStore particles_;
+  std::vector<std::unique_ptr<Wall>> walls_;
+  EffectScheduler effects_;
+  std::optional<NeighborList> neighbors_;
+  std::optional<InletInjector> inlet_;
+  int inlet_every_ = 1;
+  OutletCounter outlet_;
+  TimerTable timers_;
+  std::size_t timer_integrate_, timer_neighbors_ = 0, timer_inlet_ = 0;
+  double time_ = 0.0;
+  std::uint64_t step_ = 0;
+  std::uint64_t builds_since_sort_ = 0;
+  bool forces_current_ = false;  // force() holds the forces of the current state
+};
+
+}  // namespace clog

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// Checkpoint/restart of a Simulation: a versioned binary file with a checksum.
+///
+/// Layout (little-endian, as written by the machine):
+///   8 bytes  magic "CLOGCKPT"
+///   u32      format version (checkpoint_format_version)
+///   u64      payload size in bytes
+///   u64      FNV-1a 64-bit hash of the payload
+///   payload  Simulation::save() (time, particles, forces, neighbour list, inlet, effects)
+/// A restarted run continues bit for bit as the uninterrupted one on the same thread count: the
+/// payload holds everything the next step reads, including the positions the neighbour list was
+/// built from.
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+
+#include "clog/core/simulation.hpp"
+
+namespace clog::io {
+
+inline constexpr std::uint32_t checkpoint_format_version = 1;
+
+/// Writes the simulation's state to `path` atomically.
+void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation);
+/// Restores a simulation composed like the one that wrote the file (same domain, effects, inlet).
+/// clog::Error if the file is missing, not a checkpoint, of another version, truncated or
+/// corrupted (checksum mismatch); the simulation is left unchanged in those cases.
+void read_checkpoint(const std::filesystem::path& path, Simulation& simulation);
+
+/// FNV-1a 64-bit hash (exposed for tests).
+std::uint64_t fnv1a64(std::span<const std::byte> bytes);
+
+}  // namespace clog::io

@@ -1,0 +1,11 @@
+# One library per physics module (DESIGN.md "Layout"); the umbrella clog::clog links them all.
+add_subdirectory(core)
+add_subdirectory(io)
+
+set(CLOG_MODULES core io PARENT_SCOPE)
+
+add_library(clog_clog INTERFACE)
+add_library(clog::clog ALIAS clog_clog)
+set_target_properties(clog_clog PROPERTIES EXPORT_NAME clog)
+target_link_libraries(clog_clog INTERFACE clog::core clog::io)
+install(TARGETS clog_clog EXPORT clogTargets)

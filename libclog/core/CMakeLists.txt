@@ -1,0 +1,15 @@
+clog_add_module(core
+  SOURCES
+    domain.cpp
+    effect_scheduler.cpp
+    error.cpp
+    inlet_injector.cpp
+    integrator.cpp
+    neighbor_list.cpp
+    outlet.cpp
+    particle_store.cpp
+    progress.cpp
+    simulation.cpp
+    timer_table.cpp
+    wall.cpp
+  PUBLIC_DEPENDS Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)

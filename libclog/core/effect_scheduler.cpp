@@ -1,0 +1,126 @@
+#include "clog/core/effect_scheduler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "clog/core/error.hpp"
+#include "clog/core/serialization.hpp"
+
+namespace clog {
+
+namespace {
+
+// Index of the first non-finite entry, or n.
+std::size_t first_non_finite(std::span<const Vec3> v) {
+  const std::size_t n = v.size();
+  bool bad = false;
+  for (std::size_t i = 0; i < n; ++i) bad |= !std::isfinite(v[i][0] + v[i][1] + v[i][2]);
+  if (!bad) return n;  // the common case is one branch-free pass
+  for (std::size_t i = 0; i < n; ++i)
+    if (!v[i].allFinite()) return i;
+  return n;
+}
+
+}  // namespace
+
+void check_finite(const ForceSink& sink, const ParticleStore& particles, const std::string& who) {
+  for (auto [field, values] : {std::pair{"force", sink.force}, std::pair{"torque", sink.torque}}) {
+    const std::size_t i = first_non_finite(values);
+    if (i < values.size())
+      throw Error(fmt::format(
+          "{}: non-finite {} ({}, {}, {}) on particle {} (id {}) at x = ({:.6g}, {:.6g}, {:.6g}) m",
+          who, field, values[i][0], values[i][1], values[i][2], i, particles.id()[i],
+          particles.position()[i][0], particles.position()[i][1], particles.position()[i][2]));
+  }
+}
+
+Effect& EffectScheduler::add(std::unique_ptr<Effect> effect, ParticleStore& particles,
+                             const Domain& domain, TimerTable& timers) {
+  if (!effect) throw Error("EffectScheduler::add: null effect");
+  const int period = effect->refresh_period();
+  if (period < 1)
+    throw_out_of_range(effect->name(), "refresh_period", period, "an integer >= 1");
+  particles.enable(effect->required_fields());
+  effect->bind(particles, domain);
+  const std::size_t timer = timers.add(effect->name());
+  slots_.push_back({std::move(effect), timer, period, {}, {}, ~std::uint64_t{0}});
+  return *slots_.back().effect;
+}
+
+void EffectScheduler::compute_forces(const StepContext& context, ParticleStore& particles,
+                                     TimerTable& timers) {
+  const bool torque = particles.has(OptionalField::torque);
+  std::fill(particles.force().begin(), particles.force().end(), Vec3::Zero());
+  if (torque) std::fill(particles.torque().begin(), particles.torque().end(), Vec3::Zero());
+
+  for (auto& slot : slots_) {
+    ScopedTimer timer(timers, slot.timer);
+    const std::string& who = slot.effect->name();
+    if (slot.period == 1) {
+      slot.effect->add_forces(context, particles, {particles.force(), particles.torque()});
+      check_finite({particles.force(), particles.torque()}, particles, who);
+      continue;
+    }
+    const std::size_t n = particles.size();
+    const bool due = context.step % std::uint64_t(slot.period) == 0 ||
+                     slot.cached_layout != particles.layout_version();
+    if (due) {
+      slot.cached_force.assign(n, Vec3::Zero());
+      slot.cached_torque.assign(torque ? n : 0, Vec3::Zero());
+      ForceSink cache{slot.cached_force, slot.cached_torque};
+      slot.effect->add_forces(context, particles, cache);
+      check_finite(cache, particles, who);
+      slot.cached_layout = particles.layout_version();
+    }
+    auto f = particles.force();
+    for (std::size_t i = 0; i < n; ++i) f[i] += slot.cached_force[i];
+    if (torque) {
+      auto t = particles.torque();
+      for (std::size_t i = 0; i < n; ++i) t[i] += slot.cached_torque[i];
+    }
+  }
+}
+
+bool EffectScheduler::needs_neighbors() const {
+  return std::any_of(slots_.begin(), slots_.end(),
+                     [](const Slot& s) { return s.effect->needs_neighbors(); });
+}
+
+std::optional<double> EffectScheduler::stable_time_step(const ParticleStore& particles) const {
+  std::optional<double> dt;
+  for (const auto& s : slots_)
+    if (auto h = s.effect->stable_time_step(particles)) dt = dt ? std::min(*dt, *h) : *h;
+  return dt;
+}
+
+void EffectScheduler::save(BinaryWriter& out) const {
+  out.write_tag("effects");
+  out.write<std::uint64_t>(slots_.size());
+  for (const auto& s : slots_) {
+    out.write_tag(s.effect->name());
+    out.write_array(std::span<const Vec3>(s.cached_force));
+    out.write_array(std::span<const Vec3>(s.cached_torque));
+    out.write(s.cached_layout != ~std::uint64_t{0});
+    s.effect->save_state(out);
+  }
+}
+
+void EffectScheduler::load(BinaryReader& in, const ParticleStore& particles) {
+  in.expect_tag("effects");
+  const auto n = in.read<std::uint64_t>();
+  if (n != slots_.size())
+    throw Error(fmt::format("EffectScheduler::load: the checkpoint holds {} effects, the scene {}",
+                            n, slots_.size()));
+  for (auto& s : slots_) {
+    in.expect_tag(s.effect->name());
+    in.read_array(s.cached_force);
+    in.read_array(s.cached_torque);
+    const bool valid = in.read<bool>();
+    s.cached_layout = valid ? particles.layout_version() : ~std::uint64_t{0};
+    s.effect->load_state(in);
+  }
+}
+
+}  // namespace clog

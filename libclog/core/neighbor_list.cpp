@@ -1,0 +1,192 @@
+#include "clog/core/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "clog/core/error.hpp"
+#include "clog/core/serialization.hpp"
+
+namespace clog {
+
+namespace {
+
+// Cell coordinates next to c along one axis (c−1, c, c+1), each listed once: wrapped on a
+// periodic axis (with 1 or 2 cells, −1 and +1 are the same cell), clipped on an open one.
+int axis_neighbors(int c, int n, bool periodic, int out[3]) {
+  int m = 0;
+  for (int d = -1; d <= 1; ++d) {
+    int k = c + d;
+    if (periodic) k = (k + n) % n;
+    else if (k < 0 || k >= n) continue;
+    if (std::find(out, out + m, k) == out + m) out[m++] = k;
+  }
+  return m;
+}
+
+}  // namespace
+
+NeighborList::NeighborList(double skin) : skin_(skin) {
+  require_positive("NeighborList", "skin", skin);
+}
+
+bool NeighborList::stale(const ParticleStore& particles, const Domain& domain) const {
+  if (particles.layout_version() != built_layout_version_) return true;
+  const auto x = particles.position();
+  const double limit2 = 0.25 * skin_ * skin_;
+  const std::size_t n = x.size();
+  int moved = 0;
+#pragma omp parallel for reduction(| : moved) schedule(static) if (n > 20000)
+  for (std::size_t i = 0; i < n; ++i)
+    moved |= domain.displacement(x[i], reference_position_[i]).squaredNorm() > limit2;
+  return moved != 0;
+}
+
+bool NeighborList::update(const ParticleStore& particles, const Domain& domain) {
+  if (!stale(particles, domain)) return false;
+  build(particles, domain);
+  return true;
+}
+
+void NeighborList::build(const ParticleStore& particles, const Domain& domain) {
+  build_from(particles.position(), particles, domain);
+}
+
+void NeighborList::bin_particles(std::span<const Vec3> x, const Domain& domain, double min_cell) {
+  static constexpr const char* names[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const double L = domain.length()[a];
+    ncell_[a] = std::max(1, static_cast<int>(std::floor(L / min_cell)));
+    // Minimum image needs L >= 2 × interaction range on a periodic axis, or a particle could meet
+    // two images of the same neighbour.
+    if (domain.periodic(a) && L < 2.0 * min_cell)
+      throw_out_of_range("NeighborList", fmt::format("periodic length along {}", names[a]), L,
+                         fmt::format(">= two neighbour cells, 2 (2 r_max + skin) = {} m",
+                                     2.0 * min_cell));
+  }
+  // Very dilute, large boxes: cap the grid at ~8 cells per particle (and 2^27 cells) by coarsening
+  // uniformly; larger cells stay correct, they only hold more candidates.
+  const double max_cells = std::clamp(8.0 * double(x.size()), 4096.0, double(1 << 27));
+  while (double(ncell_[0]) * ncell_[1] * ncell_[2] > max_cells)
+    for (int a = 0; a < 3; ++a) ncell_[a] = std::max(1, ncell_[a] * 4 / 5);
+  for (int a = 0; a < 3; ++a) cell_size_inv_[a] = ncell_[a] / domain.length()[a];
+  const std::size_t n = x.size();
+  const std::size_t ncells = std::size_t(ncell_[0]) * ncell_[1] * ncell_[2];
+  cell_of_.resize(n);
+  cell_start_.assign(ncells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+      const int k = static_cast<int>(std::floor((x[i][a] - domain.lo()[a]) * cell_size_inv_[a]));
+      c[a] = std::clamp(k, 0, ncell_[a] - 1);  // open axes: stragglers go to the edge cells
+    }
+    const auto cell = static_cast<std::uint32_t>((c[2] * ncell_[1] + c[1]) * ncell_[0] + c[0]);
+    cell_of_[i] = cell;
+    ++cell_start_[cell + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_particles_.resize(n);
+  // Counting sort, stable: particles keep their store order inside a cell.
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cell_particles_[cell_fill_[cell_of_[i]]++] = std::uint32_t(i);
+}
+
+void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& particles,
+                              const Domain& domain) {
+  const auto r = particles.radius();
+  const std::size_t n = x.size();
+  const double r_max = particles.max_radius();
+  bin_particles(x, domain, 2.0 * r_max + skin_);
+
+  const int nthreads = omp_get_max_threads();
+  thread_neighbors_.resize(nthreads);
+  offsets_.assign(n + 1, 0);
+
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num();
+    auto& local = thread_neighbors_[t];
+    local.clear();
+    // Contiguous, deterministic chunk of particles per thread.
+    const std::size_t begin = n * t / nthreads, end = n * (t + 1) / nthreads;
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t ci = cell_of_[i];
+      const int c[3] = {int(ci % ncell_[0]), int(ci / ncell_[0] % ncell_[1]),
+                        int(ci / ncell_[0] / ncell_[1])};
+      int nb[3][3], count_nb[3];
+      for (int a = 0; a < 3; ++a) count_nb[a] = axis_neighbors(c[a], ncell_[a], domain.periodic(a), nb[a]);
+      int cells[27];
+      int ncells = 0;
+      for (int kz = 0; kz < count_nb[2]; ++kz)
+        for (int ky = 0; ky < count_nb[1]; ++ky)
+          for (int kx = 0; kx < count_nb[0]; ++kx)
+            cells[ncells++] = (nb[2][kz] * ncell_[1] + nb[1][ky]) * ncell_[0] + nb[0][kx];
+      const Vec3 xi = x[i];
+      const double ri = r[i] + skin_;
+      std::uint32_t count = 0;
+      for (int k = 0; k < ncells; ++k) {
+        const std::uint32_t* p = cell_particles_.data() + cell_start_[cells[k]];
+        const std::uint32_t* e = cell_particles_.data() + cell_start_[cells[k] + 1];
+        for (; p != e; ++p) {
+          const std::uint32_t j = *p;
+          if (j <= i) continue;
+          const double cut = ri + r[j];
+          if (domain.displacement(xi, x[j]).squaredNorm() < cut * cut) {
+            local.push_back(j);
+            ++count;
+          }
+        }
+      }
+      offsets_[i + 1] = count;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  neighbors_.resize(offsets_[n]);
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num();
+    const std::size_t begin = n * t / nthreads;
+    std::copy(thread_neighbors_[t].begin(), thread_neighbors_[t].end(),
+              neighbors_.begin() + offsets_[begin]);
+  }
+  reference_position_.assign(x.begin(), x.end());
+  built_layout_version_ = particles.layout_version();
+  ++build_count_;
+}
+
+void NeighborList::save(BinaryWriter& out) const {
+  out.write_tag("neighbor_list");
+  out.write(skin_);
+  out.write(build_count_);
+  out.write_array(std::span<const Vec3>(reference_position_));
+}
+
+void NeighborList::load(BinaryReader& in, const ParticleStore& particles, const Domain& domain) {
+  in.expect_tag("neighbor_list");
+  const auto skin = in.read<double>();
+  if (skin != skin_) throw_out_of_range("NeighborList::load", "skin", skin, fmt::format("{} (the scene's)", skin_));
+  const auto builds = in.read<std::uint64_t>();
+  std::vector<Vec3> ref;
+  in.read_array(ref);
+  if (ref.size() != particles.size())
+    throw Error("NeighborList::load: the state holds a different number of particles");
+  build_from(ref, particles, domain);  // the same positions give the same list, pair for pair
+  build_count_ = builds;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(
+    const ParticleStore& particles, const Domain& domain, double skin) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  const auto x = particles.position();
+  const auto r = particles.radius();
+  for (std::uint32_t i = 0; i < x.size(); ++i)
+    for (std::uint32_t j = i + 1; j < x.size(); ++j) {
+      const double cut = r[i] + r[j] + skin;
+      if (domain.displacement(x[i], x[j]).squaredNorm() < cut * cut) pairs.emplace_back(i, j);
+    }
+  return pairs;
+}
+
+}  // namespace clog

@@ -1,0 +1,182 @@
+#include "clog/core/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include "clog/core/error.hpp"
+#include "clog/core/integrator.hpp"
+#include "clog/core/serialization.hpp"
+
+namespace clog {
+
+namespace {
+constexpr std::uint32_t state_version = 1;
+}
+
+Simulation::Simulation(const Domain& domain, const SimulationParams& params)
+    : domain_(domain), params_(params) {
+  require_positive("Simulation", "time_step", params.time_step);
+  require_non_negative("Simulation", "neighbor_skin", params.neighbor_skin);
+  if (params.sort_every_builds < 0)
+    throw_out_of_range("Simulation", "sort_every_builds", params.sort_every_builds, ">= 0");
+  timer_integrate_ = timers_.add("integrate (velocity Verlet)");
+}
+
+std::uint64_t Simulation::add_particle(const NewParticle& p) {
+  static constexpr const char* names[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    require_finite("Simulation::add_particle", "position", p.position[a]);
+    if (!domain_.periodic(a))
+      require_in_range("Simulation::add_particle", fmt::format("position.{}", names[a]),
+                       p.position[a], domain_.lo()[a], domain_.hi()[a]);
+  }
+  NewParticle wrapped = p;
+  domain_.wrap(wrapped.position);
+  forces_current_ = false;
+  return particles_.add(wrapped);
+}
+
+const Wall& Simulation::add_wall(std::unique_ptr<Wall> wall) {
+  if (!wall) throw Error("Simulation::add_wall: null wall");
+  wall->check_fits(domain_);
+  walls_.push_back(std::move(wall));
+  return *walls_.back();
+}
+
+Effect& Simulation::add_effect(std::unique_ptr<Effect> effect) {
+  Effect& e = effects_.add(std::move(effect), particles_, domain_, timers_);
+  if (e.needs_neighbors() && !neighbors_ && params_.neighbor_skin > 0.0) {
+    neighbors_.emplace(params_.neighbor_skin);
+    timer_neighbors_ = timers_.add("neighbour list");
+  }
+  forces_current_ = false;
+  return e;
+}
+
+void Simulation::set_inlet(const InletParams& params, int every_steps) {
+  if (every_steps < 1) throw_out_of_range("Simulation::set_inlet", "every_steps", every_steps, ">= 1");
+  if (!inlet_) timer_inlet_ = timers_.add("inlet and outlet");
+  inlet_.emplace(params, domain_);
+  inlet_every_ = every_steps;
+}
+
+void Simulation::update_neighbors() {
+  if (!effects_.needs_neighbors()) return;
+  if (!neighbors_) {  // automatic skin: decided once, at the first build
+    const double skin = 0.2 * particles_.max_radius();
+    if (!(skin > 0.0))
+      throw Error("Simulation: neighbor_skin = 0 (automatic) needs particles to size it; "
+                  "set SimulationParams::neighbor_skin > 0");
+    neighbors_.emplace(skin);
+    timer_neighbors_ = timers_.add("neighbour list");
+  }
+  ScopedTimer timer(timers_, timer_neighbors_);
+  if (!neighbors_->update(particles_, domain_)) return;
+  if (params_.sort_every_builds > 0 && builds_since_sort_++ % params_.sort_every_builds == 0) {
+    particles_.permute(neighbors_->cell_order());
+    neighbors_->build(particles_, domain_);
+  }
+}
+
+void Simulation::compute_forces(double t, std::uint64_t step) {
+  const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, t,
+                            params_.time_step, step};
+  effects_.compute_forces(context, particles_, timers_);
+  forces_current_ = true;
+}
+
+void Simulation::step() {
+  const double dt = params_.time_step;
+  if (!forces_current_) {
+    update_neighbors();
+    compute_forces(time_, step_);
+  }
+  {
+    ScopedTimer timer(timers_, timer_integrate_);
+    kick(particles_, 0.5 * dt);
+    drift(particles_, domain_, dt);
+    const auto x = particles_.position();
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (!x[i].allFinite() || !particles_.velocity()[i].allFinite())
+        throw Error(fmt::format("integrate: non-finite state of particle {} (id {}) at step {}", i,
+                                particles_.id()[i], step_ + 1));
+  }
+  {
+    std::optional<ScopedTimer> timer;
+    if (inlet_) timer.emplace(timers_, timer_inlet_);
+    outlet_.remove_escaped(particles_, domain_);
+    if (inlet_ && step_ % std::uint64_t(inlet_every_) == 0)
+      inlet_->inject(particles_, domain_, dt * inlet_every_);
+  }
+  update_neighbors();
+  compute_forces(time_ + dt, step_ + 1);
+  {
+    ScopedTimer timer(timers_, timer_integrate_);
+    kick(particles_, 0.5 * dt);
+  }
+  time_ += dt;
+  ++step_;
+}
+
+void Simulation::run_until(double end_time, ProgressReporter* progress) {
+  require_finite("Simulation::run_until", "end_time", end_time);
+  if (progress) progress->update(time_, step_);
+  // Compare against end − dt/2 so that round-off in time_ never adds a stray step.
+  while (time_ < end_time - 0.5 * params_.time_step) {
+    step();
+    if (progress) progress->update(time_, step_);
+  }
+  if (progress) progress->finish(time_, step_);
+}
+
+void Simulation::save(BinaryWriter& out) const {
+  out.write_tag("simulation");
+  out.write(state_version);
+  out.write(time_);
+  out.write(step_);
+  out.write(params_.time_step);
+  out.write(forces_current_);
+  out.write(builds_since_sort_);
+  domain_.save(out);
+  particles_.save(out);
+  out.write(neighbors_.has_value());
+  if (neighbors_) neighbors_->save(out);
+  out.write(inlet_.has_value());
+  if (inlet_) inlet_->save(out);
+  outlet_.save(out);
+  effects_.save(out);
+}
+
+void Simulation::load(BinaryReader& in) {
+  in.expect_tag("simulation");
+  const auto version = in.read<std::uint32_t>();
+  if (version != state_version)
+    throw_out_of_range("Simulation::load", "state version", version, fmt::format("{}", state_version));
+  time_ = in.read<double>();
+  step_ = in.read<std::uint64_t>();
+  const auto dt = in.read<double>();
+  if (dt != params_.time_step)
+    throw_out_of_range("Simulation::load", "time_step", dt, fmt::format("{} (the scene's)", params_.time_step));
+  forces_current_ = in.read<bool>();
+  builds_since_sort_ = in.read<std::uint64_t>();
+  domain_.check_matches(in);
+  particles_.load(in);
+  if (in.read<bool>()) {
+    if (!neighbors_) {
+      neighbors_.emplace(params_.neighbor_skin > 0 ? params_.neighbor_skin : 1.0);
+      timer_neighbors_ = timers_.add("neighbour list");
+    }
+    // A skin chosen automatically is restored from the state rather than re-derived.
+    BinaryReader peek = in;
+    peek.expect_tag("neighbor_list");
+    const double skin = peek.read<double>();
+    if (neighbors_->skin() != skin) neighbors_.emplace(skin);
+    neighbors_->load(in, particles_, domain_);
+  }
+  if (in.read<bool>() != inlet_.has_value())
+    throw Error("Simulation::load: the checkpoint and the scene differ in having an inlet");
+  if (inlet_) inlet_->load(in);
+  outlet_.load(in);
+  effects_.load(in, particles_);
+}
+
+}  // namespace clog

@@ -1,0 +1,7 @@
+clog_add_module(io
+  SOURCES
+    atomic_file.cpp
+    checkpoint.cpp
+    csv_series.cpp
+    vtk_particles.cpp
+  PUBLIC_DEPENDS clog::core)
