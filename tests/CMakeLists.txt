@@ -1,1 +1,24 @@
+# Catch2 (v2) tests, one executable per module, each TEST_CASE discovered as its own ctest test.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+add_library(clog_test_main OBJECT support/catch_main.cpp)
+target_link_libraries(clog_test_main PUBLIC Catch2::Catch2)
+
+set(CLOG_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(clog_add_test_suite module)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  set(target clog_tests_${module})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE clog_test_main ${ARG_LIBS})
+  target_include_directories(${target} PRIVATE ${CLOG_TESTS_DIR}/support)
+  target_compile_definitions(${target} PRIVATE
+    CLOG_TEST_SOURCE_DIR="${CLOG_TESTS_DIR}")
+  clog_set_warnings(${target})
+  catch_discover_tests(${target} TEST_PREFIX "${module}/" PROPERTIES LABELS ${module})
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(package)

@@ -151,14 +151,19 @@ void Simulation::load(BinaryReader& in) {
   const auto version = in.read<std::uint32_t>();
   if (version != state_version)
     throw_out_of_range("Simulation::load", "state version", version, fmt::format("{}", state_version));
-  time_ = in.read<double>();
-  step_ = in.read<std::uint64_t>();
+  // Header values go to locals first: a checkpoint of another scene changes nothing.
+  const auto time = in.read<double>();
+  const auto step = in.read<std::uint64_t>();
   const auto dt = in.read<double>();
+  const auto forces_current = in.read<bool>();
+  const auto builds_since_sort = in.read<std::uint64_t>();
   if (dt != params_.time_step)
     throw_out_of_range("Simulation::load", "time_step", dt, fmt::format("{} (the scene's)", params_.time_step));
-  forces_current_ = in.read<bool>();
-  builds_since_sort_ = in.read<std::uint64_t>();
   domain_.check_matches(in);
+  time_ = time;
+  step_ = step;
+  forces_current_ = forces_current;
+  builds_since_sort_ = builds_since_sort;
   particles_.load(in);
   if (in.read<bool>()) {
     if (!neighbors_) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "clog/core/error.hpp"
@@ -50,44 +51,15 @@ CylinderWall::CylinderWall(const Vec3& axis_point, const Vec3& axis_direction, d
       radius_(radius) {
   require_positive("CylinderWall", "radius", radius);
   for (int a = 0; a < 3; ++a) require_finite("CylinderWall", "axis_point", axis_point[a]);
-  for (int a = 0; a < 3; ++a)
-    if (std::abs(std::abs(axis_[a]) - 1.0) < 1e-15) {
-      aligned_axis_ = a;
-      axis_ = Vec3::Unit(a);
-    }
+  for (int a = 0; a < 3; ++a)  // snap a nearly axis-aligned direction onto the axis
+    if (std::abs(std::abs(axis_[a]) - 1.0) < 1e-12) axis_ = Vec3::Unit(a);
 }
 
 WallProximity CylinderWall::proximity(const Vec3& x, const Domain& domain) const {
-  Vec3 r;
-  if (aligned_axis_ >= 0) {
-    // Axis along a coordinate axis: the nearest image line is the minimum image of the two
-    // transverse components, independently.
-    r = domain.displacement(x, axis_point_);
-    r[aligned_axis_] = 0.0;
-  } else {
-    // Oblique axis: the nearest image is among the 27 neighbouring lattice images.
-    const Vec3 d0 = domain.displacement(x, axis_point_);
-    r = radial(d0);
-    double best = r.squaredNorm();
-    const Vec3& L = domain.length();
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k) {
-          const int shift[3] = {i, j, k};
-          Vec3 d = d0;
-          bool skip = false;
-          for (int a = 0; a < 3; ++a) {
-            if (shift[a] != 0 && !domain.periodic(a)) skip = true;
-            d[a] += shift[a] * L[a];
-          }
-          if (skip) continue;
-          const Vec3 ri = radial(d);
-          if (ri.squaredNorm() < best) {
-            best = ri.squaredNorm();
-            r = ri;
-          }
-        }
-  }
+  // Every periodic axis is parallel or perpendicular to the cylinder's axis (check_fits), so the
+  // nearest image line is given by the minimum image of the displacement: shifts along a
+  // perpendicular periodic axis move the line transversally, shifts along the axis not at all.
+  const Vec3 r = radial(domain.displacement(x, axis_point_));
   const double rho = r.norm();
   // On the axis itself every direction is as near; pick one perpendicular to the axis.
   const Vec3 n = rho > 0.0 ? Vec3(r / rho) : Vec3(axis_.unitOrthogonal());
@@ -96,12 +68,17 @@ WallProximity CylinderWall::proximity(const Vec3& x, const Domain& domain) const
 
 void CylinderWall::check_fits(const Domain& domain) const {
   static constexpr const char* names[] = {"x", "y", "z"};
-  // The cylinder must not overlap its own periodic image across a transverse periodic axis.
   for (int a = 0; a < 3; ++a) {
-    const double transverse = std::sqrt(std::max(0.0, 1.0 - axis_[a] * axis_[a]));
-    if (domain.periodic(a) && transverse > 1e-12 && 2.0 * radius_ > domain.length()[a] * transverse)
+    if (!domain.periodic(a)) continue;
+    // An axis oblique to a periodic direction would have images at every distance; refused.
+    const double along = std::abs(axis_[a]);
+    if (along > 1e-12 && along < 1.0 - 1e-12)
+      throw_out_of_range("CylinderWall", fmt::format("axis_direction.{}", names[a]), axis_[a],
+                         fmt::format("0 or ±1: the domain is periodic along {}", names[a]));
+    // The cylinder must not overlap its own periodic image across a transverse periodic axis.
+    if (along < 1e-12 && 2.0 * radius_ > domain.length()[a])
       throw_out_of_range("CylinderWall", "radius", radius_,
-                         fmt::format("< half the periodic length along {} ({} m)", names[a],
+                         fmt::format("<= half the periodic length along {} ({} m)", names[a],
                                      0.5 * domain.length()[a]));
   }
 }

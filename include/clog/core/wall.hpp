@@ -49,7 +49,8 @@ class PlaneWall final : public Wall {
 
 /// A solid, infinitely long circular cylinder of radius R whose axis passes through `axis_point`
 /// along `axis_direction`: the fiber of the paper (Sec. II A). With periodic axes the cylinder has
-/// periodic images and the nearest one is returned.
+/// periodic images and the nearest one is returned; each periodic axis must then be parallel or
+/// perpendicular to the cylinder (an oblique one would put images at every distance).
 class CylinderWall final : public Wall {
  public:
   /// clog::Error if radius <= 0 or the direction is zero or not finite.
@@ -62,11 +63,10 @@ class CylinderWall final : public Wall {
   double radius() const { return radius_; }
 
  private:
-  /// Distance vector from the axis to x, perpendicular to the axis, for one image offset.
+  /// The part of a displacement d from the axis point that is perpendicular to the axis.
   Vec3 radial(const Vec3& d) const { return d - axis_ * axis_.dot(d); }
   Vec3 axis_point_, axis_;
   double radius_;
-  int aligned_axis_ = -1;  ///< 0/1/2 when the axis is a coordinate axis (fast path), else -1
 };
 
 }  // namespace clog

@@ -1,0 +1,302 @@
+/// @file
+/// Benchmark of clog::NeighborList::build and of a traversal of its half list (Hookean repulsion),
+/// on random polydisperse spheres in a fully periodic cube. Compared with LAMMPS's neighbour build
+/// by benchmarks/lammps_neighbors.sh (same N, volume fraction, radii, skin, box).
+///
+/// Configuration (kept identical in lammps_neighbors.sh):
+///   * radii uniform in [0.9, 1.1] (unit-agnostic length unit; the library has no length scale in
+///     the neighbour search, so 1.0 rather than 1e-6 m keeps the numbers readable and lets LAMMPS
+///     run in `units lj`);
+///   * positions uniform in the box; overlaps are not avoided (at phi = 0.3 random placement
+///     overlaps heavily — irrelevant for a neighbour benchmark, it only sets the pair density);
+///   * cube side L from phi = N (4/3) pi <r^3> / L^3 with <r^3> = (1.1^4 - 0.9^4) / (4 * 0.2);
+///   * skin = 0.1 * mean diameter = 0.2;
+///   * fixed seeds (one per N and phi).
+///
+/// For every N, phi, thread count and ordering (as generated = "unsorted", or re-sorted by cell
+/// with store.permute(list.cell_order()) = "sorted", as LAMMPS sorts its atoms spatially), the
+/// median over repetitions of
+///   build_s      one NeighborList::build;
+///   traversal_s  one pass over the CSR half list: minimum-image distance of every pair and, when
+///                the spheres overlap, F = k * overlap along the line of centres added to i and
+///                subtracted from j; with several threads each thread accumulates into its own
+///                force buffer (allocated once, outside the timed loop) and the buffers are
+///                summed at the end (zeroing and reduction are timed).
+///
+/// Usage: clog_bench_neighbors [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]
+/// Writes DIR/neighbor_build.csv and prints a table.
+
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <omp.h>
+
+#include "clog/core/domain.hpp"
+#include "clog/core/neighbor_list.hpp"
+#include "clog/core/particle_store.hpp"
+#include "clog/core/rng.hpp"
+
+#ifndef CLOG_SOURCE_DIR
+#define CLOG_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using clog::Vec3;
+using Clock = std::chrono::steady_clock;
+
+constexpr double r_lo = 0.9, r_hi = 1.1;
+constexpr double mean_diameter = r_lo + r_hi;  // 2 * (r_lo + r_hi) / 2
+constexpr double skin = 0.1 * mean_diameter;
+constexpr double stiffness = 1.0e3;  // k of the Hookean repulsion (value irrelevant to timing)
+
+struct Options {
+  std::size_t max_n = 1'000'000;
+  std::size_t min_n = 0;
+  std::string out = ".";
+  int reps = 0;  // 0: automatic (more for small N)
+  std::vector<int> threads = {1, 2};
+};
+
+[[noreturn]] void usage(const char* argv0, int rc) {
+  std::cerr << "usage: " << argv0
+            << " [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]\n";
+  std::exit(rc);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= argc) usage(argv[0], 2);
+      return argv[++k];
+    };
+    if (a == "--max-n") o.max_n = static_cast<std::size_t>(std::stod(value()));
+    else if (a == "--min-n") o.min_n = static_cast<std::size_t>(std::stod(value()));
+    else if (a == "--out") o.out = value();
+    else if (a == "--reps") o.reps = std::stoi(value());
+    else if (a == "--threads") {
+      o.threads.clear();
+      std::stringstream ss(value());
+      for (std::string t; std::getline(ss, t, ',');) o.threads.push_back(std::stoi(t));
+    } else if (a == "-h" || a == "--help") usage(argv[0], 0);
+    else usage(argv[0], 2);
+  }
+  return o;
+}
+
+std::string run_command(const std::string& cmd) {
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    if (pclose(p) != 0) out.clear();
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::string machine_description() {
+  std::string host = "unknown";
+  utsname u{};
+  if (uname(&u) == 0) host = u.nodename;
+  std::string cpu = "unknown CPU";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(' ', colon + 1));
+      break;
+    }
+  return host + " " + cpu + " (" + std::to_string(omp_get_num_procs()) + " cores)";
+}
+
+std::string commit() {
+  const std::string dir = CLOG_SOURCE_DIR;
+  std::string c = run_command("git -C '" + dir + "' rev-parse --short HEAD 2>/dev/null");
+  if (c.empty()) return "unknown";
+  if (!run_command("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null")
+           .empty())
+    c += "+dirty";
+  return c;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+template <class F>
+double median_time(int reps, F&& f) {
+  f();  // warm-up: first-touch allocations, caches
+  std::vector<double> t;
+  for (int k = 0; k < reps; ++k) {
+    const auto t0 = Clock::now();
+    f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  return median(t);
+}
+
+double box_side(std::size_t n, double phi) {
+  const double mean_r3 = (std::pow(r_hi, 4) - std::pow(r_lo, 4)) / (4.0 * (r_hi - r_lo));
+  return std::cbrt(double(n) * 4.0 / 3.0 * std::numbers::pi * mean_r3 / phi);
+}
+
+clog::ParticleStore make_particles(std::size_t n, double side, std::uint64_t seed) {
+  clog::Rng rng(seed);
+  clog::ParticleStore s;
+  for (std::size_t i = 0; i < n; ++i) {
+    clog::NewParticle p;
+    p.position = Vec3(rng.uniform(0.0, side), rng.uniform(0.0, side), rng.uniform(0.0, side));
+    p.radius = rng.uniform(r_lo, r_hi);
+    p.density = 1.0;
+    s.add(p);
+  }
+  return s;
+}
+
+/// Per-thread force buffers of the traversal, allocated once per configuration.
+struct Traversal {
+  std::vector<std::vector<Vec3>> buffers;
+
+  Traversal(int nthreads, std::size_t n) : buffers(std::size_t(nthreads)) {
+    if (nthreads > 1)
+      for (auto& b : buffers) b.assign(n, Vec3::Zero());
+  }
+
+  /// One pass over the half list; returns the number of overlapping pairs.
+  std::size_t run(const clog::NeighborList& list, clog::ParticleStore& s, const clog::Domain& d) {
+    const auto x = s.position();
+    const auto r = s.radius();
+    const auto force = s.force();
+    const std::size_t n = x.size();
+    const auto offsets = list.offsets();
+    const auto nbr = list.neighbors();
+    const int nthreads = int(buffers.size());
+    std::size_t contacts = 0;
+#pragma omp parallel num_threads(nthreads) reduction(+ : contacts)
+    {
+      const int t = omp_get_thread_num();
+      Vec3* f = nthreads > 1 ? buffers[std::size_t(t)].data() : force.data();
+      std::fill(f, f + n, Vec3::Zero());
+      const std::size_t begin = n * std::size_t(t) / std::size_t(nthreads);
+      const std::size_t end = n * std::size_t(t + 1) / std::size_t(nthreads);
+      for (std::size_t i = begin; i < end; ++i) {
+        const Vec3 xi = x[i];
+        const double ri = r[i];
+        Vec3 fi = Vec3::Zero();
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const std::uint32_t j = nbr[k];
+          const Vec3 dx = d.displacement(xi, x[j]);
+          const double cut = ri + r[j];
+          const double dist2 = dx.squaredNorm();
+          if (dist2 < cut * cut && dist2 > 0.0) {
+            const double dist = std::sqrt(dist2);
+            const Vec3 fij = (stiffness * (cut - dist) / dist) * dx;
+            fi += fij;
+            f[j] -= fij;
+            ++contacts;
+          }
+        }
+        f[i] += fi;
+      }
+      if (nthreads > 1) {
+#pragma omp barrier
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          Vec3 sum = buffers[0][i];
+          for (std::size_t b = 1; b < buffers.size(); ++b) sum += buffers[b][i];
+          force[i] = sum;
+        }
+      }
+    }
+    return contacts;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options opt = parse(argc, argv);
+  std::filesystem::create_directories(opt.out);
+  const auto csv_path = std::filesystem::path(opt.out) / "neighbor_build.csv";
+  std::ofstream csv(csv_path);
+  if (!csv) {
+    std::cerr << "cannot write " << csv_path << "\n";
+    return 1;
+  }
+  std::string thread_list;
+  for (int t : opt.threads) {
+    if (!thread_list.empty()) thread_list += ';';
+    thread_list += std::to_string(t);
+  }
+  csv << "# machine=" << machine_description() << ", threads=" << thread_list
+      << ", commit=" << commit() << "\n";
+  csv << "code,n,phi,threads,sorted,build_s,traversal_s,pairs_per_particle\n";
+
+  std::printf("%8s %5s %3s %6s %10s %9s %10s %9s %8s\n", "n", "phi", "thr", "sorted", "build_ms",
+              "build_ns", "trav_ms", "trav_ns", "pairs/p");
+  std::printf("%8s %5s %3s %6s %10s %9s %10s %9s %8s\n", "", "", "", "", "", "/particle", "",
+              "/particle", "");
+
+  const std::size_t sizes[] = {10'000, 100'000, 1'000'000};
+  const double phis[] = {0.01, 0.3};
+  for (const std::size_t n : sizes) {
+    if (n > opt.max_n || n < opt.min_n) continue;
+    const int reps = opt.reps > 0 ? opt.reps : (n <= 100'000 ? 15 : 7);
+    for (std::size_t p = 0; p < std::size(phis); ++p) {
+      const double phi = phis[p];
+      const double side = box_side(n, phi);
+      const clog::Domain domain(Vec3::Zero(), Vec3::Constant(side), {true, true, true});
+      const std::uint64_t seed = 20240501u + 10u * n + p;
+      clog::ParticleStore unsorted = make_particles(n, side, seed);
+      clog::ParticleStore sorted = unsorted;
+      {
+        clog::NeighborList once(skin);
+        once.build(sorted, domain);
+        sorted.permute(once.cell_order());
+      }
+      for (int is_sorted = 0; is_sorted <= 1; ++is_sorted) {
+        clog::ParticleStore& store = is_sorted ? sorted : unsorted;
+        for (const int nthreads : opt.threads) {
+          omp_set_num_threads(nthreads);
+          clog::NeighborList list(skin);
+          const double build_s = median_time(reps, [&] { list.build(store, domain); });
+          Traversal trav(nthreads, n);
+          std::size_t contacts = 0;
+          const double trav_s = median_time(reps, [&] { contacts = trav.run(list, store, domain); });
+          // Newton's third law: the forces sum to zero (a check that the traversal really ran).
+          Vec3 total = Vec3::Zero();
+          for (const Vec3& f : store.force()) total += f;
+          const double ppp = double(list.pair_count()) / double(n);
+          csv << "libclog," << n << "," << phi << "," << nthreads << "," << is_sorted << ","
+              << build_s << "," << trav_s << "," << ppp << "\n"
+              << std::flush;
+          std::printf("%8zu %5.2f %3d %6d %10.3f %9.1f %10.3f %9.1f %8.3f   (contacts/p %.3f, "
+                      "|sum F| %.1e)\n",
+                      n, phi, nthreads, is_sorted, 1e3 * build_s, 1e9 * build_s / double(n),
+                      1e3 * trav_s, 1e9 * trav_s / double(n), ppp,
+                      double(contacts) / double(n), total.norm());
+          std::fflush(stdout);
+        }
+      }
+    }
+  }
+  std::printf("wrote %s\n", csv_path.c_str());
+  return 0;
+}

@@ -1,0 +1,11 @@
+clog_add_test_suite(core
+  SOURCES
+    test_domain_walls.cpp
+    test_effects.cpp
+    test_errors.cpp
+    test_inlet_outlet.cpp
+    test_integrator.cpp
+    test_neighbor_list.cpp
+    test_particle_store.cpp
+    test_progress.cpp
+  LIBS clog::core)

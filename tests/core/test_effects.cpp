@@ -1,0 +1,106 @@
+// The effect scheduler: only registered effects run and are timed, slow effects are refreshed at
+// their period, and a non-finite contribution stops the step naming the effect and the particle.
+#include <limits>
+
+#include <catch2/catch.hpp>
+#include <clog/core.hpp>
+
+using namespace clog;
+
+namespace {
+
+// Counts its evaluations and pushes every particle with a constant force.
+class CountingPush final : public Effect {
+ public:
+  CountingPush(int period, Vec3 f) : period_(period), f_(f) {}
+  std::string name() const override { return "counting push"; }
+  int refresh_period() const override { return period_; }
+  void add_forces(const StepContext&, const ParticleStore& p, ForceSink sink) override {
+    ++calls;
+    for (std::size_t i = 0; i < p.size(); ++i) sink.force[i] += f_;
+  }
+  int calls = 0;
+
+ private:
+  int period_;
+  Vec3 f_;
+};
+
+// Produces NaN on the particle with a given id.
+class Poison final : public Effect {
+ public:
+  explicit Poison(std::uint64_t id) : id_(id) {}
+  std::string name() const override { return "poison"; }
+  void add_forces(const StepContext&, const ParticleStore& p, ForceSink sink) override {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.id()[i] == id_) sink.force[i][1] = std::numeric_limits<double>::quiet_NaN();
+  }
+
+ private:
+  std::uint64_t id_;
+};
+
+Simulation small_scene(int n) {
+  Simulation sim(Domain(Vec3::Zero(), Vec3(1, 1, 1), {true, true, true}), {.time_step = 1e-3});
+  for (int i = 0; i < n; ++i) {
+    NewParticle q;
+    q.position = Vec3(0.1 * i, 0.5, 0.5);
+    q.radius = 0.01;
+    q.density = 1000;
+    sim.add_particle(q);
+  }
+  return sim;
+}
+
+}  // namespace
+
+TEST_CASE("a slow effect is evaluated every k-th step and its force reused in between") {
+  auto sim = small_scene(3);
+  auto& slow = sim.add_effect<CountingPush>(4, Vec3(1e-6, 0, 0));
+  const int steps = 20;
+  for (int s = 0; s < steps; ++s) sim.step();
+  // Force evaluations happen at steps 0 (initial), 1, ..., 20; refreshed where step % 4 == 0.
+  CHECK(slow.calls == 6);  // steps 0, 4, 8, 12, 16, 20
+  // The cached force acts every step: v = F t / m exactly as if evaluated every step.
+  const double m = sim.particles().mass()[0];
+  CHECK(sim.particles().velocity()[0][0] == Catch::Detail::Approx(1e-6 * steps * 1e-3 / m).epsilon(1e-12));
+}
+
+TEST_CASE("only registered effects appear in the timing table") {
+  auto sim = small_scene(2);
+  const auto base = sim.timers().entries().size();
+  CHECK(base == 1);  // the integrator only
+  CHECK(sim.neighbors() == nullptr);  // nobody asked for neighbours: no list is built
+  CHECK_FALSE(sim.particles().has(OptionalField::charge));
+  CHECK_FALSE(sim.particles().has(OptionalField::torque));
+  sim.add_effect<CountingPush>(1, Vec3::Zero());
+  sim.run_until(0.01);
+  REQUIRE(sim.timers().entries().size() == 2);
+  CHECK(sim.timers().entries()[1].name == "counting push");
+  CHECK(sim.timers().entries()[1].calls == 11);  // initial evaluation + 10 steps
+  CHECK_THAT(sim.timers().format(), Catch::Contains("counting push") && Catch::Contains("total"));
+}
+
+TEST_CASE("a non-finite force stops the step naming the effect and the particle") {
+  auto sim = small_scene(5);
+  sim.add_effect<CountingPush>(1, Vec3::Zero());
+  sim.add_effect<Poison>(3);
+  CHECK_THROWS_WITH(sim.step(), Catch::Contains("poison") && Catch::Contains("non-finite force") &&
+                                    Catch::Contains("id 3"));
+}
+
+TEST_CASE("stable time step is the smallest hint of the effects") {
+  class Stiff final : public Effect {
+   public:
+    explicit Stiff(double h) : h_(h) {}
+    std::string name() const override { return "stiff"; }
+    std::optional<double> stable_time_step(const ParticleStore&) const override { return h_; }
+    void add_forces(const StepContext&, const ParticleStore&, ForceSink) override {}
+    double h_;
+  };
+  auto sim = small_scene(1);
+  CHECK_FALSE(sim.stable_time_step().has_value());
+  sim.add_effect<Stiff>(3e-6);
+  sim.add_effect<Stiff>(1e-6);
+  CHECK(sim.stable_time_step() == 1e-6);
+}

@@ -1,0 +1,6 @@
+clog_add_test_suite(io
+  SOURCES
+    test_atomic_csv.cpp
+    test_checkpoint.cpp
+    test_vtk.cpp
+  LIBS clog::io)

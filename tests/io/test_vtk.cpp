@@ -1,0 +1,43 @@
+// VTK output: base64 against RFC 4648 test vectors; the .vtp and .pvd files decoded by an
+// independent reader (Python's xml + base64 + struct, tests/io/check_vtp.py).
+#include <cstdlib>
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+#include <clog/io.hpp>
+
+using namespace clog;
+namespace fs = std::filesystem;
+
+TEST_CASE("base64 matches RFC 4648 section 10") {
+  const std::pair<std::string, std::string> vectors[] = {
+      {"", ""},         {"f", "Zg=="},         {"fo", "Zm8="},        {"foo", "Zm9v"},
+      {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  for (const auto& [in, out] : vectors) CHECK(io::base64_encode(in.data(), in.size()) == out);
+}
+
+TEST_CASE("particle frames and the .pvd series decode to the stored values") {
+  const auto dir = fs::temp_directory_path() / "clog_tests_vtk";
+  fs::remove_all(dir);
+  ParticleStore s;
+  s.enable(OptionalField::charge);
+  for (int i = 0; i < 7; ++i) {
+    NewParticle p;
+    p.position = Vec3(i * 1e-6, 2e-6, -3e-6);
+    p.velocity = Vec3(0.1, 0.0, -0.01 * i);
+    p.angular_velocity = Vec3(0, 0, 100.0 * i);
+    p.radius = (1.0 + 0.1 * i) * 1e-6;
+    p.density = 2500;
+    p.charge = -1e-15 * i;
+    s.add(p);
+  }
+  s.flags()[2] = flag_deposited | flag_in_contact;
+  io::ParticleSeriesWriter series(dir, "particles");
+  series.write(s, 0.0);
+  series.write(s, 2.5e-4);
+  REQUIRE(fs::exists(dir / "particles_000001.vtp"));
+  const std::string cmd = "python3 " CLOG_TEST_SOURCE_DIR "/io/check_vtp.py " + (dir / "particles.pvd").string();
+  // The checker asserts: 2 frames at t = 0 and 2.5e-4; 7 points; radius_i = (1 + 0.1 i) μm;
+  // x_i = i μm; charge_i = −1e−15 i; angular_velocity_z = 100 i; id_i = i; flags_2 = 3.
+  CHECK(std::system(cmd.c_str()) == 0);
+}
