@@ -1,1 +1,2 @@
-
+# Literate example drivers; each folder also builds on its own against an installed libclog.
+add_subdirectory(01_frozen_capture)

@@ -13,6 +13,8 @@ namespace clog {
 
 namespace {
 
+constexpr std::size_t parallel_threshold = 20000;  // particles; below it every loop runs serial
+
 // Cell coordinates next to c along one axis (c−1, c, c+1), each listed once: wrapped on a
 // periodic axis (with 1 or 2 cells, −1 and +1 are the same cell), clipped on an open one.
 int axis_neighbors(int c, int n, bool periodic, int out[3]) {
@@ -38,7 +40,7 @@ bool NeighborList::stale(const ParticleStore& particles, const Domain& domain) c
   const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = x.size();
   int moved = 0;
-#pragma omp parallel for reduction(| : moved) schedule(static) if (n > 20000)
+#pragma omp parallel for reduction(| : moved) schedule(static) if (n > parallel_threshold)
   for (std::size_t i = 0; i < n; ++i)
     moved |= domain.displacement(x[i], reference_position_[i]).squaredNorm() > limit2;
   return moved != 0;
@@ -100,7 +102,8 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
   const double r_max = particles.max_radius();
   bin_particles(x, domain, 2.0 * r_max + skin_);
 
-  const int nthreads = omp_get_max_threads();
+  // Threads pay off only for large sets; small ones (and a busy machine) are faster serial.
+  const int nthreads = n < parallel_threshold ? 1 : omp_get_max_threads();
   thread_neighbors_.resize(nthreads);
   offsets_.assign(n + 1, 0);
 
@@ -111,18 +114,25 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
     local.clear();
     // Contiguous, deterministic chunk of particles per thread.
     const std::size_t begin = n * t / nthreads, end = n * (t + 1) / nthreads;
+    int cells[27];
+    int ncells = 0;
+    std::uint32_t stencil_cell = ~0u;  // cell whose stencil is in `cells` (consecutive particles
+                                       // of a sorted store share it)
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t ci = cell_of_[i];
-      const int c[3] = {int(ci % ncell_[0]), int(ci / ncell_[0] % ncell_[1]),
-                        int(ci / ncell_[0] / ncell_[1])};
-      int nb[3][3], count_nb[3];
-      for (int a = 0; a < 3; ++a) count_nb[a] = axis_neighbors(c[a], ncell_[a], domain.periodic(a), nb[a]);
-      int cells[27];
-      int ncells = 0;
-      for (int kz = 0; kz < count_nb[2]; ++kz)
-        for (int ky = 0; ky < count_nb[1]; ++ky)
-          for (int kx = 0; kx < count_nb[0]; ++kx)
-            cells[ncells++] = (nb[2][kz] * ncell_[1] + nb[1][ky]) * ncell_[0] + nb[0][kx];
+      if (ci != stencil_cell) {
+        stencil_cell = ci;
+        const int c[3] = {int(ci % ncell_[0]), int(ci / ncell_[0] % ncell_[1]),
+                          int(ci / ncell_[0] / ncell_[1])};
+        int nb[3][3], count_nb[3];
+        for (int a = 0; a < 3; ++a)
+          count_nb[a] = axis_neighbors(c[a], ncell_[a], domain.periodic(a), nb[a]);
+        ncells = 0;
+        for (int kz = 0; kz < count_nb[2]; ++kz)
+          for (int ky = 0; ky < count_nb[1]; ++ky)
+            for (int kx = 0; kx < count_nb[0]; ++kx)
+              cells[ncells++] = (nb[2][kz] * ncell_[1] + nb[1][ky]) * ncell_[0] + nb[0][kx];
+      }
       const Vec3 xi = x[i];
       const double ri = r[i] + skin_;
       std::uint32_t count = 0;

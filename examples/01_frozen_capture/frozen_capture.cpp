@@ -1,0 +1,327 @@
+// =================================================================================================
+// Example 01 — frozen capture of particles on a fiber in the paper's pore
+// =================================================================================================
+//
+// What this example shows
+// -----------------------
+// How a scene is composed with clog::core and written out with clog::io:
+//   1. a Domain with the paper's dimensions, periodic in y and z (Chen, Liu & Li 2016, Sec. II A);
+//   2. the fiber as a CylinderWall (its periodic image in y is the second fiber of the pore);
+//   3. an InletInjector seeding particles at a constant volume fraction;
+//   4. two Effects written here, in the example, to show how new physics plugs in:
+//        - StokesDragInPotentialFlow: Stokes drag F = 6πμ r (u_f − v) towards an analytic
+//          potential flow around the fiber row (a stand-in for the gas solver of clog::fluid);
+//        - SoftRepulsion: a linear spring between overlapping bodies (a stand-in for the JKR
+//          contact law of clog::contact);
+//   5. the "frozen" capture rule of early filtration models: a particle that touches the fiber or
+//      a deposited particle sticks where it is. The paper replaces exactly this rule by adhesive
+//      contact mechanics (its Sec. I); here it gives dendrites on the fiber at very little cost;
+//   6. ParaView output (.pvd + .vtp), a CSV time series, a checkpoint, progress and the timing table.
+//
+// Builds on: nothing (first example). Expected output: README.md beside this file.
+//
+// Run: build/bin/clog_frozen_capture [--t-end 120] [--volume-fraction 0.005] [--frames 60]
+//        [--seed 1] [--output out/01_frozen_capture] [--restart FILE] [--quiet]
+// =================================================================================================
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include <clog/core.hpp>  // Domain, walls, particles, effects, Simulation
+#include <clog/io.hpp>    // ParticleSeriesWriter, CsvSeries, checkpoints
+
+using namespace clog;
+
+// -------------------------------------------------------------------------------------------------
+// Step 0: the parameters (SI). Table I of the paper, smallest particles.
+// -------------------------------------------------------------------------------------------------
+struct Parameters {
+  double particle_radius = 1.0e-6;      // r_p, m
+  double particle_density = 2500.0;     // ρ_p, kg/m³
+  double gas_viscosity = 1.79e-5;       // μ_f, Pa·s
+  double inlet_velocity = 0.1;          // U0, m/s
+  double fiber_radius_in_rp = 10.0;     // r_f / r_p
+  double fiber_x_in_rp = 100.0;         // fiber axis position along x / r_p (the paper leaves it open)
+  double volume_fraction = 0.005;       // φ at the inlet (paper: "lower than 1%")
+  double t_end_tilde = 120.0;           // end time in units of r_f / U0 (Fig. 2 shows t̃ = 120)
+  int frames = 60;                      // ParaView frames over the run
+  std::uint64_t seed = 1;
+  std::string output = "out/01_frozen_capture";
+  std::string restart;                  // checkpoint to continue from
+  bool quiet = false;
+
+  double fiber_radius() const { return fiber_radius_in_rp * particle_radius; }
+  double time_unit() const { return fiber_radius() / inlet_velocity; }  // r_f / U0, s
+};
+
+// -------------------------------------------------------------------------------------------------
+// Step 1: an effect — Stokes drag towards an analytic gas velocity.
+// -------------------------------------------------------------------------------------------------
+// Potential flow past a row of cylinders of radius R at (x_f, y_f + k Y): each cylinder is a doublet,
+//   u − i v = U0 [1 − Σ_k R² / (z − z_k)²],  z = x + i y,
+// summed here over the nearest 2K + 1 images (K = 4 puts the truncation error below 0.3 %).
+// It satisfies no penetration on the fiber only approximately and has slip, which is why the real
+// scene uses the gas solver; for showing how an effect is written it is ideal: a closed form.
+class StokesDragInPotentialFlow final : public Effect {
+ public:
+  StokesDragInPotentialFlow(const Parameters& p, const Vec3& fiber_axis_point, double period_y)
+      : mu_(p.gas_viscosity), U0_(p.inlet_velocity), R_(p.fiber_radius()),
+        centre_(fiber_axis_point), period_y_(period_y) {}
+
+  std::string name() const override { return "Stokes drag (potential flow)"; }
+
+  // Explicit drag is stable for Δt < 2 τ_p, with the particle relaxation time τ_p = m / (6πμr).
+  std::optional<double> stable_time_step(const ParticleStore& p) const override {
+    double tau = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      tau = std::min(tau, p.mass()[i] / (6.0 * units::pi * mu_ * p.radius()[i]));
+    return 2.0 * tau;
+  }
+
+  // Gas velocity at x (Eq. above); inside a fiber it is zero.
+  Vec3 gas_velocity(const Vec3& x) const {
+    const double dx = x[0] - centre_[0];
+    double u = 1.0, v = 0.0;
+    for (int k = -4; k <= 4; ++k) {
+      const double dy = x[1] - centre_[1] - k * period_y_;
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < R_ * R_) return Vec3::Zero();
+      const double r4 = r2 * r2;
+      u -= R_ * R_ * (dx * dx - dy * dy) / r4;
+      v -= R_ * R_ * 2.0 * dx * dy / r4;
+    }
+    return Vec3(U0_ * u, U0_ * v, 0.0);
+  }
+
+  void add_forces(const StepContext&, const ParticleStore& p, ForceSink sink) override {
+    const auto x = p.position();
+    const auto v = p.velocity();
+    const auto r = p.radius();
+    const auto flags = p.flags();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (flags[i] & flag_deposited) continue;  // frozen: no force, so it never moves again
+      sink.force[i] += 6.0 * units::pi * mu_ * r[i] * (gas_velocity(x[i]) - v[i]);  // Stokes, Eq. (5) with f = 1
+    }
+  }
+
+ private:
+  double mu_, U0_, R_;
+  Vec3 centre_;
+  double period_y_;
+};
+
+// -------------------------------------------------------------------------------------------------
+// Step 2: an effect that uses the neighbour list and the walls — a linear spring on overlaps.
+// -------------------------------------------------------------------------------------------------
+// F = k δ n for an overlap δ > 0 along the unit normal n; k is chosen from a tolerated overlap
+// under the drag force. It acts on free particles only (deposited ones are frozen).
+class SoftRepulsion final : public Effect {
+ public:
+  explicit SoftRepulsion(double stiffness) : k_(stiffness) {}
+  std::string name() const override { return "soft repulsion"; }
+  bool needs_neighbors() const override { return true; }
+
+  // A spring of stiffness k on mass m needs Δt well below the contact time π √(m*/k); 1/20 of it.
+  std::optional<double> stable_time_step(const ParticleStore& p) const override {
+    double m_min = std::numeric_limits<double>::infinity();
+    for (double m : p.mass()) m_min = std::min(m_min, m);
+    return std::isfinite(m_min) ? std::optional(units::pi * std::sqrt(0.5 * m_min / k_) / 20.0)
+                                : std::nullopt;
+  }
+
+  void add_forces(const StepContext& c, const ParticleStore& p, ForceSink sink) override {
+    const auto x = p.position();
+    const auto r = p.radius();
+    const auto flags = p.flags();
+    const auto offsets = c.neighbors->offsets();
+    const auto neighbors = c.neighbors->neighbors();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const bool i_free = !(flags[i] & flag_deposited);
+      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const std::uint32_t j = neighbors[k];
+        const Vec3 d = c.domain.displacement(x[i], x[j]);
+        const double dist = d.norm();
+        const double overlap = r[i] + r[j] - dist;
+        if (overlap <= 0.0) continue;
+        const Vec3 f = (k_ * overlap / dist) * d;
+        if (i_free) sink.force[i] += f;
+        if (!(flags[j] & flag_deposited)) sink.force[j] -= f;
+      }
+      if (!i_free) continue;
+      for (const auto& wall : c.walls) {
+        const WallProximity w = wall->proximity(x[i], c.domain);
+        if (w.distance < r[i]) sink.force[i] += k_ * (r[i] - w.distance) * w.normal;
+      }
+    }
+  }
+
+ private:
+  double k_;
+};
+
+// -------------------------------------------------------------------------------------------------
+// Step 3: the capture rule, applied by the driver after each step.
+// -------------------------------------------------------------------------------------------------
+// A free particle touching the fiber or a deposited particle becomes deposited (and, receiving no
+// force from the effects above, stays put). Returns the number of particles captured now.
+std::size_t capture_touching(Simulation& sim) {
+  auto& p = sim.particles();
+  const auto x = p.position();
+  const auto r = p.radius();
+  auto flags = p.flags();
+  auto v = p.velocity();
+  std::size_t captured = 0;
+  auto capture = [&](std::size_t i) {
+    flags[i] |= flag_deposited | flag_in_contact;
+    v[i] = Vec3::Zero();
+    ++captured;
+  };
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!(flags[i] & flag_deposited))
+      for (const auto& wall : sim.walls())
+        if (wall->proximity(x[i], sim.domain()).distance <= r[i]) capture(i);
+  // Chains grow through the neighbour list: pairs (i, j) where one is deposited and both touch.
+  const NeighborList& list = *sim.neighbors();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j : list.neighbors_of(i)) {
+      const bool di = flags[i] & flag_deposited, dj = flags[j] & flag_deposited;
+      if (di == dj) continue;
+      const double touch = r[i] + r[j];
+      if (sim.domain().displacement(x[i], x[j]).squaredNorm() > touch * touch) continue;
+      capture(di ? j : i);
+    }
+  return captured;
+}
+
+// -------------------------------------------------------------------------------------------------
+// Command line.
+// -------------------------------------------------------------------------------------------------
+Parameters parse(int argc, char** argv) {
+  Parameters p;
+  for (int a = 1; a < argc; ++a) {
+    const std::string_view key = argv[a];
+    auto value = [&]() -> std::string_view {
+      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
+      return argv[++a];
+    };
+    auto number = [&](std::string_view s) {
+      double d = 0;
+      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
+      if (ec != std::errc() || end != s.data() + s.size())
+        throw Error(fmt::format("option {}: '{}' is not a number", key, s));
+      return d;
+    };
+    if (key == "--t-end") p.t_end_tilde = number(value());
+    else if (key == "--volume-fraction") p.volume_fraction = number(value());
+    else if (key == "--frames") p.frames = int(number(value()));
+    else if (key == "--seed") p.seed = std::uint64_t(number(value()));
+    else if (key == "--output") p.output = value();
+    else if (key == "--restart") p.restart = value();
+    else if (key == "--quiet") p.quiet = true;
+    else throw Error(fmt::format("unknown option '{}' (see the header of frozen_capture.cpp)", key));
+  }
+  require_positive("--t-end", "t_end_tilde", p.t_end_tilde);
+  require_in_range("--frames", "frames", p.frames, 1, 100000);
+  return p;
+}
+
+int main(int argc, char** argv) try {
+  const Parameters par = parse(argc, argv);
+  const double rp = par.particle_radius;
+
+  // Step 4: the domain — X = 300 r_p, Y = 30 r_p, Z = 40 r_p; open along the flow (x), periodic in
+  // y and z; the pore gap between the fiber and its image is Y − 2 r_f = 10 r_p.
+  const Domain domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 40 * rp), {false, true, true});
+
+  // Step 5: the effects. The repulsion stiffness allows a 5% overlap under the full drag force.
+  // The fiber axis lies on the y = 0 seam, so the pore between it and its image is centred at Y/2.
+  const Vec3 fiber_axis_point(par.fiber_x_in_rp * rp, 0.0, 0.0);
+  const double drag_scale = 6.0 * units::pi * par.gas_viscosity * rp * par.inlet_velocity;  // N
+  std::vector<std::unique_ptr<Effect>> effects;
+  effects.push_back(std::make_unique<StokesDragInPotentialFlow>(par, fiber_axis_point, domain.length()[1]));
+  effects.push_back(std::make_unique<SoftRepulsion>(drag_scale / (0.05 * rp)));
+
+  // Step 6: the time step — 90% of the smallest stable step the effects report for a particle of
+  // the injected kind.
+  ParticleStore probe;
+  probe.add({.radius = rp, .density = par.particle_density});
+  double stable = std::numeric_limits<double>::infinity();
+  for (const auto& e : effects) stable = std::min(stable, e->stable_time_step(probe).value_or(stable));
+  SimulationParams numerics;
+  numerics.time_step = 0.9 * stable;   // s
+  numerics.neighbor_skin = rp;         // m: rebuilds every ~12 steps at U0
+  Simulation sim(domain, numerics);
+  sim.add_wall(std::make_unique<CylinderWall>(fiber_axis_point, Vec3(0, 0, 1), par.fiber_radius()));
+  for (auto& e : effects) sim.add_effect(std::move(e));
+
+  // Step 7: the inlet — particles enter at x = r_p with the gas velocity.
+  InletParams inlet;
+  inlet.plane = rp;
+  inlet.volume_fraction = par.volume_fraction;
+  inlet.velocity = Vec3(par.inlet_velocity, 0, 0);
+  inlet.radius_min = inlet.radius_max = rp;
+  inlet.density = par.particle_density;
+  inlet.seed = par.seed;
+  sim.set_inlet(inlet, 20);
+
+  if (!par.restart.empty()) io::read_checkpoint(par.restart, sim);
+
+  // Step 8: outputs — ParaView series, a CSV time series, and a final checkpoint.
+  const double t_end = par.t_end_tilde * par.time_unit();
+  io::ParticleSeriesWriter frames(par.output, "particles");
+  io::CsvSeries series(par.output + "/series.csv",
+                       {"time_s", "time_tilde", "particles", "deposited", "passed", "injected"},
+                       fmt::format("libclog example 01 (frozen capture); phi = {}, seed = {}",
+                                   par.volume_fraction, par.seed));
+  std::size_t deposited = 0;
+  for (auto f : sim.particles().flags()) deposited += (f & flag_deposited) != 0;
+  auto record = [&] {
+    series.add_row({sim.time(), sim.time() / par.time_unit(), double(sim.particles().size()),
+                    double(deposited), double(sim.outlet().count(axis_x, 1)),
+                    double(sim.inlet()->injected_count())});
+  };
+
+  fmt::print("Example 01: frozen capture, X×Y×Z = 300×30×40 r_p, r_p = {} m, r_f = {} m\n", rp,
+             par.fiber_radius());
+  fmt::print("  t_end = {} r_f/U0 = {:.4g} s in {} steps of {} s\n", par.t_end_tilde, t_end,
+             std::llround((t_end - sim.time()) / numerics.time_step), numerics.time_step);
+
+  // Step 9: the time loop. Frames at equal intervals; capture after every step.
+  ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off
+                                             : ProgressReporter::Mode::automatic);
+  const double frame_interval = t_end / par.frames;
+  double next_frame = sim.time();
+  while (sim.time() < t_end - 0.5 * numerics.time_step) {
+    if (sim.time() >= next_frame - 0.5 * numerics.time_step) {
+      frames.write(sim.particles(), sim.time());
+      record();
+      next_frame += frame_interval;
+    }
+    sim.step();
+    deposited += capture_touching(sim);
+    progress.update(sim.time(), sim.step_count());
+  }
+  progress.finish(sim.time(), sim.step_count());
+  frames.write(sim.particles(), sim.time());
+  record();
+  series.flush();
+  io::write_checkpoint(par.output + "/final.ckpt", sim);
+
+  fmt::print("  injected {}, deposited {}, passed the outlet {}, in the domain {}\n",
+             sim.inlet()->injected_count(), deposited, sim.outlet().count(axis_x, 1),
+             sim.particles().size());
+  fmt::print("  wrote {} ({} frames), {}, {}/final.ckpt\n", frames.collection_path().string(),
+             frames.frame_count(), series.path().string(), par.output);
+  fmt::print("  neighbour list: {} builds\n", sim.neighbors()->build_count());
+  fmt::print("\nTiming:\n{}", sim.timers().format());
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "error: %s\n", e.what());
+  return 1;
+}

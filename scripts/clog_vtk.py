@@ -1,0 +1,49 @@
+"""Reader for libclog's VTK XML output (.pvd series of .vtp particle frames), standard library only.
+
+    from clog_vtk import read_series, read_vtp
+    for time, frame in read_series("out/01_frozen_capture/particles.pvd"):
+        x = frame["position"]          # list of (x, y, z) tuples, m
+        r = frame["radius"]            # list of floats, m
+
+Arrays are decoded from VTK's inline binary format: base64 of a UInt64 byte count followed by the
+little-endian values (header_type="UInt64").
+"""
+import base64
+import struct
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+_FORMATS = {"Float64": "d", "Float32": "f", "UInt64": "Q", "Int64": "q", "UInt8": "B", "Int32": "i"}
+
+
+def decode_array(element):
+    """Values of one <DataArray format="binary">, grouped in tuples when it has components."""
+    raw = base64.b64decode(element.text.strip())
+    (nbytes,) = struct.unpack("<Q", raw[:8])
+    if len(raw) != 8 + nbytes:
+        raise ValueError("DataArray %s: byte count header disagrees with the data" % element.get("Name"))
+    fmt = _FORMATS[element.get("type")]
+    values = struct.unpack("<%d%s" % (nbytes // struct.calcsize(fmt), fmt), raw[8:])
+    k = int(element.get("NumberOfComponents", "1"))
+    return list(values) if k == 1 else [tuple(values[i:i + k]) for i in range(0, len(values), k)]
+
+
+def read_vtp(path):
+    """Dictionary of every point array of a particle frame, plus 'position' and 'time'."""
+    root = ET.parse(path).getroot()
+    piece = root.find("PolyData/Piece")
+    frame = {a.get("Name"): decode_array(a) for a in piece.find("PointData").findall("DataArray")}
+    frame["position"] = decode_array(piece.find("Points/DataArray"))
+    frame["connectivity"] = decode_array(piece.find("Verts/DataArray[@Name='connectivity']"))
+    frame["offsets"] = decode_array(piece.find("Verts/DataArray[@Name='offsets']"))
+    field = root.find("PolyData/FieldData/DataArray[@Name='TimeValue']")
+    frame["time"] = decode_array(field)[0] if field is not None else None
+    frame["number_of_points"] = int(piece.get("NumberOfPoints"))
+    return frame
+
+
+def read_series(pvd):
+    """List of (time, frame) for every data set listed in a .pvd collection."""
+    pvd = Path(pvd)
+    sets = ET.parse(pvd).getroot().find("Collection").findall("DataSet")
+    return [(float(d.get("timestep")), read_vtp(pvd.parent / d.get("file"))) for d in sets]
