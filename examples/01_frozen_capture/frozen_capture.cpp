@@ -279,6 +279,10 @@ int main(int argc, char** argv) try {
                        {"time_s", "time_tilde", "particles", "deposited", "passed", "injected"},
                        fmt::format("libclog example 01 (frozen capture); phi = {}, seed = {}",
                                    par.volume_fraction, par.seed));
+  if (!par.restart.empty()) {  // continue the series of the run that wrote the checkpoint
+    frames.resume_before(sim.time());
+    series.resume_before(sim.time());
+  }
   std::size_t deposited = 0;
   for (auto f : sim.particles().flags()) deposited += (f & flag_deposited) != 0;
   auto record = [&] {

@@ -125,7 +125,10 @@ void Simulation::run_until(double end_time, ProgressReporter* progress) {
     step();
     if (progress) progress->update(time_, step_);
   }
-  if (progress) progress->finish(time_, step_);
+  if (progress && progress->enabled()) {
+    progress->finish(time_, step_);
+    timers_.print(progress->stream());  // the per-effect timing table closes the run's report
+  }
 }
 
 void Simulation::save(BinaryWriter& out) const {

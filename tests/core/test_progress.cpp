@@ -25,7 +25,8 @@ TEST_CASE("plain progress lines when the stream is not a terminal") {
   sim.run_until(0.1, &progress);
   const std::string s = contents(f);
   CHECK_THAT(s, Catch::Contains("t = ") && Catch::Contains("steps/s") && Catch::Contains("ETA") &&
-                    Catch::Contains("elapsed") && Catch::Contains("100.0%"));
+                    Catch::Contains("elapsed") && Catch::Contains("100.0%") &&
+                    Catch::Contains("integrate (velocity Verlet)"));  // the timing table
   CHECK(s.find('\r') == std::string::npos);  // no in-place rewriting in a log file
   std::fclose(f);
 }

@@ -60,3 +60,21 @@ TEST_CASE("CSV series has a header, a comment and one row per call") {
   }
   CHECK(slurp(p) == "# machine=test\n# second line\ntime,count\n0,1\n0.0015,42\n");
 }
+
+TEST_CASE("a CSV series resumed after a restart keeps the rows before the restart time") {
+  const auto p = scratch("resumed.csv");
+  fs::remove(p);
+  {
+    io::CsvSeries csv(p, {"time", "n"}, "run 1");
+    for (int i = 0; i < 5; ++i) csv.add_row({0.1 * i, double(i)});
+  }
+  {
+    io::CsvSeries csv(p, {"time", "n"}, "run 1");
+    csv.resume_before(0.25);  // keeps t = 0, 0.1, 0.2
+    CHECK(csv.rows() == 3);
+    csv.add_row({0.3, 30.0});
+  }
+  CHECK(slurp(p) == "# run 1\ntime,n\n0,0\n0.1,1\n0.2,2\n0.3,30\n");
+  io::CsvSeries other(p, {"time", "m"});
+  CHECK_THROWS_WITH(other.resume_before(1.0), Catch::Contains("expected 'time,m'"));
+}

@@ -2,6 +2,7 @@
 // independent reader (Python's xml + base64 + struct, tests/io/check_vtp.py).
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include <catch2/catch.hpp>
 #include <clog/io.hpp>
@@ -40,4 +41,23 @@ TEST_CASE("particle frames and the .pvd series decode to the stored values") {
   // The checker asserts: 2 frames at t = 0 and 2.5e-4; 7 points; radius_i = (1 + 0.1 i) μm;
   // x_i = i μm; charge_i = −1e−15 i; angular_velocity_z = 100 i; id_i = i; flags_2 = 3.
   CHECK(std::system(cmd.c_str()) == 0);
+}
+
+TEST_CASE("a resumed particle series keeps earlier frames and never reuses a file name") {
+  const auto dir = fs::temp_directory_path() / "clog_tests_vtk_resume";
+  fs::remove_all(dir);
+  ParticleStore s;
+  s.add({.position = Vec3(1e-6, 0, 0), .radius = 1e-6, .density = 1000});
+  {
+    io::ParticleSeriesWriter series(dir, "p");
+    for (int i = 0; i < 4; ++i) series.write(s, 0.5 * i);  // t = 0, 0.5, 1, 1.5
+  }
+  io::ParticleSeriesWriter resumed(dir, "p");
+  resumed.resume_before(1.0);  // a restart from t = 1: frames at 0 and 0.5 stay
+  CHECK(resumed.frame_count() == 2);
+  CHECK(resumed.write(s, 1.0).filename() == "p_000004.vtp");
+  std::ifstream in(resumed.collection_path());
+  const std::string pvd((std::istreambuf_iterator<char>(in)), {});
+  CHECK_THAT(pvd, Catch::Contains("p_000000.vtp") && Catch::Contains("p_000001.vtp") &&
+                      Catch::Contains("p_000004.vtp") && !Catch::Contains("p_000002.vtp"));
 }

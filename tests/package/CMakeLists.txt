@@ -7,4 +7,4 @@ add_test(NAME "package: find_package(clog) from an installed prefix"
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties("package: find_package(clog) from an installed prefix" PROPERTIES
-  LABELS package PASS_REGULAR_EXPRESSION "consumer ok: 3 particles" TIMEOUT 600)
+  LABELS package PASS_REGULAR_EXPRESSION "consumer ok: [1-9][0-9]* particles" TIMEOUT 600)

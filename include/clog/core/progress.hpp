@@ -21,6 +21,8 @@ class ProgressReporter {
   void update(double t, std::uint64_t step);
   /// Prints the final line (elapsed wall time) and ends an in-place line with a newline.
   void finish(double t, std::uint64_t step);
+  bool enabled() const { return enabled_; }
+  std::FILE* stream() const { return out_; }
 
  private:
   void print(double t, std::uint64_t step, bool final);

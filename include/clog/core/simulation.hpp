@@ -56,7 +56,8 @@ class Simulation {
 
   /// Advances one time step.
   void step();
-  /// Steps until time() >= end_time (at most one step past it), reporting progress if given.
+  /// Steps until time() >= end_time (at most one step past it). With a progress reporter, reports
+  /// progress and prints the timing table at the end (on the reporter's stream).
   void run_until(double end_time, ProgressReporter* progress = nullptr);
 
   double time() const { return time_; }

@@ -19,6 +19,9 @@ class CsvSeries {
   CsvSeries(const CsvSeries&) = delete;
   CsvSeries& operator=(const CsvSeries&) = delete;
 
+  /// Continues an existing file after a restart: keeps its data rows whose first column is below
+  /// `time` (no-op if the file does not exist; clog::Error if its header differs).
+  void resume_before(double time);
   /// Appends a row; clog::Error if the number of values differs from the number of columns.
   void add_row(const std::vector<double>& values);
   void flush();
@@ -28,6 +31,7 @@ class CsvSeries {
  private:
   std::filesystem::path path_;
   std::size_t columns_;
+  std::string header_;  // comment lines and the column line
   std::string text_;
   std::size_t rows_ = 0;
   bool dirty_ = true;

@@ -23,6 +23,9 @@ void write_particles_vtp(const std::filesystem::path& path, const ParticleStore&
 class ParticleSeriesWriter {
  public:
   ParticleSeriesWriter(std::filesystem::path directory, std::string name);
+  /// Continues an existing series after a restart: keeps the frames of `<name>.pvd` written before
+  /// simulated time t and numbers new frames after them (no-op if there is no .pvd yet).
+  void resume_before(double time);
   /// Writes the next frame at simulated time t, s; returns its path.
   std::filesystem::path write(const ParticleStore& particles, double time);
   std::filesystem::path collection_path() const { return directory_ / (name_ + ".pvd"); }
@@ -32,6 +35,7 @@ class ParticleSeriesWriter {
   std::filesystem::path directory_;
   std::string name_;
   std::vector<std::pair<double, std::string>> frames_;  // time, file name
+  std::size_t next_index_ = 0;
 };
 
 /// Base64 encoding (RFC 4648) as VTK's XML "binary" format uses it; exposed for tests.
