@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "clog/core/error.hpp"
 #include "clog/core/serialization.hpp"
@@ -81,7 +82,12 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     throw_out_of_range("ParticleStore::permute", "order.size()", double(order.size()),
                        "the number of particles");
   for_each_array([&](auto& a) {
-    auto copy = a;
+    using T = typename std::decay_t<decltype(a)>::value_type;
+    // Every field type is a plain array of numbers, so a byte buffer reused across calls holds
+    // the copy: re-sorting allocates nothing once the buffer has grown.
+    scratch_.resize(a.size() * sizeof(T));
+    std::memcpy(scratch_.data(), static_cast<const void*>(a.data()), scratch_.size());
+    const auto* copy = reinterpret_cast<const T*>(scratch_.data());
     for (std::size_t k = 0; k < order.size(); ++k) a[k] = copy[order[k]];
   });
   ++layout_version_;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <set>
 
+#include <omp.h>
+
 #include <catch2/catch.hpp>
 #include <clog/core.hpp>
 
@@ -161,7 +163,26 @@ TEST_CASE("neighbour list refuses a periodic box smaller than two neighbour cell
                                            Catch::Contains("two neighbour cells"));
 }
 
-TEST_CASE("neighbour list is the same for every thread count and after re-sorting") {
+TEST_CASE("neighbour list is identical for one and two threads") {
+  // 22 000 particles: above the size (20 000) from which the build runs in parallel.
+  const Domain d(Vec3::Zero(), Vec3(34.0, 34.0, 34.0), {true, false, true});
+  const auto p = random_particles(22000, d, 0.3, 0.5, 8);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  NeighborList serial(0.1);
+  serial.build(p, d);
+  omp_set_num_threads(2);
+  NeighborList parallel(0.1);
+  parallel.build(p, d);
+  omp_set_num_threads(threads);
+  CHECK(std::equal(serial.offsets().begin(), serial.offsets().end(), parallel.offsets().begin(),
+                   parallel.offsets().end()));
+  CHECK(std::equal(serial.neighbors().begin(), serial.neighbors().end(),
+                   parallel.neighbors().begin(), parallel.neighbors().end()));
+  CHECK(list_pairs(parallel) == reference_pairs(p, d, 0.1));
+}
+
+TEST_CASE("neighbour list pairs are the same after re-sorting the store") {
   const Domain d(Vec3::Zero(), Vec3(8.0, 8.0, 8.0), {true, true, true});
   auto p = random_particles(3000, d, 0.1, 0.2, 21);
   NeighborList list(0.05);

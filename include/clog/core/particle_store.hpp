@@ -2,6 +2,7 @@
 /// @file
 /// The particle store: one array per field (structure of arrays), stable ids, optional fields.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -132,6 +133,7 @@ class ParticleStore {
   std::vector<std::uint64_t> id_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint32_t> kept_;  // scratch of remove_flagged
+  std::vector<std::byte> scratch_;   // scratch of permute (aligned by the allocator for any field)
   FieldSet enabled_;
   std::uint64_t next_id_ = 0;
   std::uint64_t layout_version_ = 0;
