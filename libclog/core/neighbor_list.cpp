@@ -16,14 +16,23 @@ namespace {
 constexpr std::size_t parallel_threshold = 20000;  // particles; below it every loop runs serial
 
 // Cell coordinates next to c along one axis (c−1, c, c+1), each listed once: wrapped on a
-// periodic axis (with 1 or 2 cells, −1 and +1 are the same cell), clipped on an open one.
-int axis_neighbors(int c, int n, bool periodic, int out[3]) {
+// periodic axis, clipped on an open one. shift[m] is the offset of the periodic image of that cell
+// that lies next to c (−L, 0 or +L). With 1 or 2 cells on a periodic axis one cell is next to c
+// on both sides, so no single image is "the" neighbour: the caller then uses minimum images.
+int axis_neighbors(int c, int n, bool periodic, double length, int out[3], double shift[3]) {
   int m = 0;
   for (int d = -1; d <= 1; ++d) {
     int k = c + d;
-    if (periodic) k = (k + n) % n;
-    else if (k < 0 || k >= n) continue;
-    if (std::find(out, out + m, k) == out + m) out[m++] = k;
+    double s = 0.0;
+    if (periodic) {
+      if (k < 0) k += n, s = -length;
+      else if (k >= n) k -= n, s = length;
+    } else if (k < 0 || k >= n) {
+      continue;
+    }
+    if (std::find(out, out + m, k) != out + m) continue;
+    out[m] = k;
+    shift[m++] = s;
   }
   return m;
 }
@@ -56,7 +65,8 @@ void NeighborList::build(const ParticleStore& particles, const Domain& domain) {
   build_from(particles.position(), particles, domain);
 }
 
-void NeighborList::bin_particles(std::span<const Vec3> x, const Domain& domain, double min_cell) {
+void NeighborList::bin_particles(std::span<const Vec3> x, std::span<const double> radius,
+                                 const Domain& domain, double min_cell) {
   static constexpr const char* names[] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     const double L = domain.length()[a];
@@ -93,6 +103,13 @@ void NeighborList::bin_particles(std::span<const Vec3> x, const Domain& domain, 
   // Counting sort, stable: particles keep their store order inside a cell.
   cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) cell_particles_[cell_fill_[cell_of_[i]]++] = std::uint32_t(i);
+  // Positions and radii in cell order: the pair search then streams through memory.
+  cell_position_.resize(n);
+  cell_radius_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    cell_position_[k] = x[cell_particles_[k]];
+    cell_radius_[k] = radius[cell_particles_[k]];
+  }
 }
 
 void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& particles,
@@ -100,7 +117,11 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
   const auto r = particles.radius();
   const std::size_t n = x.size();
   const double r_max = particles.max_radius();
-  bin_particles(x, domain, 2.0 * r_max + skin_);
+  bin_particles(x, r, domain, 2.0 * r_max + skin_);
+
+  // Shifted images are exact when every periodic axis has >= 3 cells; otherwise minimum images.
+  bool minimum_image = false;
+  for (int a = 0; a < 3; ++a) minimum_image |= domain.periodic(a) && ncell_[a] < 3;
 
   // Threads pay off only for large sets; small ones (and a busy machine) are faster serial.
   const int nthreads = n < parallel_threshold ? 1 : omp_get_max_threads();
@@ -114,10 +135,13 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
     local.clear();
     // Contiguous, deterministic chunk of particles per thread.
     const std::size_t begin = n * t / nthreads, end = n * (t + 1) / nthreads;
-    int cells[27];
+    // The 27 (or fewer) cells around the current one as ranges of cell_particles_, each with the
+    // periodic shift of its image next to the current cell.
+    std::uint32_t cell_begin[27], cell_end[27];
+    Vec3 cell_shift[27];
     int ncells = 0;
-    std::uint32_t stencil_cell = ~0u;  // cell whose stencil is in `cells` (consecutive particles
-                                       // of a sorted store share it)
+    std::uint32_t stencil_cell = ~0u;  // cell whose stencil is loaded (consecutive particles of a
+                                       // sorted store share it)
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t ci = cell_of_[i];
       if (ci != stencil_cell) {
@@ -125,25 +149,44 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
         const int c[3] = {int(ci % ncell_[0]), int(ci / ncell_[0] % ncell_[1]),
                           int(ci / ncell_[0] / ncell_[1])};
         int nb[3][3], count_nb[3];
+        double sh[3][3];
         for (int a = 0; a < 3; ++a)
-          count_nb[a] = axis_neighbors(c[a], ncell_[a], domain.periodic(a), nb[a]);
+          count_nb[a] = axis_neighbors(c[a], ncell_[a], domain.periodic(a), domain.length()[a],
+                                       nb[a], sh[a]);
+        // Cells are numbered x fastest, so the x-neighbours (c−1, c, c+1) of a row are adjacent
+        // in cell_particles_ unless the row wraps: one range of ~3 cells' particles instead of
+        // three ranges of ~1 (short loops of random length are what costs time here).
+        const bool x_row_contiguous = count_nb[0] == 3 && sh[0][0] == 0.0 && sh[0][2] == 0.0;
         ncells = 0;
         for (int kz = 0; kz < count_nb[2]; ++kz)
-          for (int ky = 0; ky < count_nb[1]; ++ky)
-            for (int kx = 0; kx < count_nb[0]; ++kx)
-              cells[ncells++] = (nb[2][kz] * ncell_[1] + nb[1][ky]) * ncell_[0] + nb[0][kx];
+          for (int ky = 0; ky < count_nb[1]; ++ky) {
+            const int row = (nb[2][kz] * ncell_[1] + nb[1][ky]) * ncell_[0];
+            if (x_row_contiguous) {
+              cell_begin[ncells] = cell_start_[row + c[0] - 1];
+              cell_end[ncells] = cell_start_[row + c[0] + 2];
+              cell_shift[ncells++] = Vec3(0.0, sh[1][ky], sh[2][kz]);
+              continue;
+            }
+            for (int kx = 0; kx < count_nb[0]; ++kx) {
+              cell_begin[ncells] = cell_start_[row + nb[0][kx]];
+              cell_end[ncells] = cell_start_[row + nb[0][kx] + 1];
+              cell_shift[ncells++] = Vec3(sh[0][kx], sh[1][ky], sh[2][kz]);
+            }
+          }
       }
       const Vec3 xi = x[i];
       const double ri = r[i] + skin_;
       std::uint32_t count = 0;
       for (int k = 0; k < ncells; ++k) {
-        const std::uint32_t* p = cell_particles_.data() + cell_start_[cells[k]];
-        const std::uint32_t* e = cell_particles_.data() + cell_start_[cells[k] + 1];
-        for (; p != e; ++p) {
-          const std::uint32_t j = *p;
+        // Image of x_i shifted next to this cell: d = x_i − (x_j + shift), no rounding per pair.
+        const Vec3 xs = xi - cell_shift[k];
+        for (std::uint32_t m = cell_begin[k]; m < cell_end[k]; ++m) {
+          const std::uint32_t j = cell_particles_[m];
           if (j <= i) continue;
-          const double cut = ri + r[j];
-          if (domain.displacement(xi, x[j]).squaredNorm() < cut * cut) {
+          const double cut = ri + cell_radius_[m];
+          const double d2 = minimum_image ? domain.displacement(xi, cell_position_[m]).squaredNorm()
+                                          : (xs - cell_position_[m]).squaredNorm();
+          if (d2 < cut * cut) {
             local.push_back(j);
             ++count;
           }

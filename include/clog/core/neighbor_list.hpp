@@ -58,7 +58,8 @@ class NeighborList {
  private:
   void build_from(std::span<const Vec3> positions, const ParticleStore& particles,
                   const Domain& domain);
-  void bin_particles(std::span<const Vec3> positions, const Domain& domain, double min_cell);
+  void bin_particles(std::span<const Vec3> positions, std::span<const double> radius,
+                     const Domain& domain, double min_cell);
 
   double skin_;
   std::uint64_t build_count_ = 0;
@@ -72,6 +73,8 @@ class NeighborList {
   std::vector<std::uint32_t> cell_start_;      // CSR over cells
   std::vector<std::uint32_t> cell_particles_;  // particles sorted by cell
   std::vector<std::uint32_t> cell_fill_;       // counting-sort scratch
+  std::vector<Vec3> cell_position_;            // positions in cell order
+  std::vector<double> cell_radius_;            // radii in cell order
 
   // result
   std::vector<std::uint32_t> offsets_;
