@@ -13,7 +13,9 @@ namespace clog {
 
 namespace {
 
-constexpr std::size_t parallel_threshold = 20000;  // particles; below it every loop runs serial
+// Particles from which the loops run in parallel: below it the work (~0.2 μs per particle for a
+// build) is too small to pay for waking the threads.
+constexpr std::size_t parallel_threshold = 4096;
 
 // Cell coordinates next to c along one axis (c−1, c, c+1), each listed once: wrapped on a
 // periodic axis, clipped on an open one. shift[m] is the offset of the periodic image of that cell
@@ -49,7 +51,7 @@ bool NeighborList::stale(const ParticleStore& particles, const Domain& domain) c
   const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = x.size();
   int moved = 0;
-#pragma omp parallel for reduction(| : moved) schedule(static) if (n > parallel_threshold)
+#pragma omp parallel for reduction(| : moved) schedule(static) if (n >= parallel_threshold)
   for (std::size_t i = 0; i < n; ++i)
     moved |= domain.displacement(x[i], reference_position_[i]).squaredNorm() > limit2;
   return moved != 0;
@@ -88,16 +90,16 @@ void NeighborList::bin_particles(std::span<const Vec3> x, std::span<const double
   const std::size_t ncells = std::size_t(ncell_[0]) * ncell_[1] * ncell_[2];
   cell_of_.resize(n);
   cell_start_.assign(ncells + 1, 0);
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
       const int k = static_cast<int>(std::floor((x[i][a] - domain.lo()[a]) * cell_size_inv_[a]));
       c[a] = std::clamp(k, 0, ncell_[a] - 1);  // open axes: stragglers go to the edge cells
     }
-    const auto cell = static_cast<std::uint32_t>((c[2] * ncell_[1] + c[1]) * ncell_[0] + c[0]);
-    cell_of_[i] = cell;
-    ++cell_start_[cell + 1];
+    cell_of_[i] = static_cast<std::uint32_t>((c[2] * ncell_[1] + c[1]) * ncell_[0] + c[0]);
   }
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
   for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_particles_.resize(n);
   // Counting sort, stable: particles keep their store order inside a cell.
@@ -106,6 +108,7 @@ void NeighborList::bin_particles(std::span<const Vec3> x, std::span<const double
   // Positions and radii in cell order: the pair search then streams through memory.
   cell_position_.resize(n);
   cell_radius_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (std::size_t k = 0; k < n; ++k) {
     cell_position_[k] = x[cell_particles_[k]];
     cell_radius_[k] = radius[cell_particles_[k]];
@@ -204,7 +207,9 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
     std::copy(thread_neighbors_[t].begin(), thread_neighbors_[t].end(),
               neighbors_.begin() + offsets_[begin]);
   }
-  reference_position_.assign(x.begin(), x.end());
+  reference_position_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+  for (std::size_t i = 0; i < n; ++i) reference_position_[i] = x[i];
   built_layout_version_ = particles.layout_version();
   ++build_count_;
 }

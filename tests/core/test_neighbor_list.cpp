@@ -164,9 +164,9 @@ TEST_CASE("neighbour list refuses a periodic box smaller than two neighbour cell
 }
 
 TEST_CASE("neighbour list is identical for one and two threads") {
-  // 22 000 particles: above the size (20 000) from which the build runs in parallel.
-  const Domain d(Vec3::Zero(), Vec3(34.0, 34.0, 34.0), {true, false, true});
-  const auto p = random_particles(22000, d, 0.3, 0.5, 8);
+  // 8 000 particles: above the size (4 096) from which the build runs in parallel.
+  const Domain d(Vec3::Zero(), Vec3(24.0, 24.0, 24.0), {true, false, true});
+  const auto p = random_particles(8000, d, 0.3, 0.5, 8);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   NeighborList serial(0.1);
