@@ -3,7 +3,7 @@
 # and periodic cube, neighbour list rebuilt on every step.
 #
 #   bash benchmarks/lammps_neighbors.sh [--max-n N] [--out DIR] [--lmp PATH] [--threads "1 2"]
-#                                       [--repeat R]
+#                                       [--repeat R] [--wait-idle S]
 #
 # Writes DIR/lammps_neighbors.csv (same columns as neighbor_build.csv, code=lammps) and keeps the
 # LAMMPS inputs and logs in DIR/lammps/.
@@ -21,6 +21,8 @@
 # row (avg) / steps; each the median over R runs (default 3; one run for N = 1e6). gran/hooke
 # computes more than the libclog traversal (relative velocity, damping, tangential force, torques),
 # so traversal_s is an upper reference, not a like-for-like.
+# --wait-idle S: before each configuration wait (at most S s) until the CPUs have been < 10 % busy
+# for 2 s in a row (a shared machine otherwise distorts the figures).
 # Threads: the Debian LAMMPS has no OPENMP package; then "threads" are MPI ranks (mpirun -np),
 # with the ghost-atom overhead of domain decomposition included in Neigh.
 set -euo pipefail
@@ -30,6 +32,7 @@ out="$(cd "$(dirname "$0")" && pwd)/results"
 lmp=${LMP:-lmp}
 threads="1 2"
 repeat=3
+wait_max=0
 while (($#)); do
   case $1 in
     --max-n) max_n=$(awk -v x="$2" 'BEGIN { printf "%d", x }'); shift 2 ;;
@@ -37,7 +40,8 @@ while (($#)); do
     --lmp) lmp=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --repeat) repeat=$2; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --wait-idle) wait_max=$2; shift 2 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     *) echo "lammps_neighbors.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -53,12 +57,26 @@ src="$(cd "$(dirname "$0")/.." && pwd)"
 help=$("$lmp" -h)
 version=$(sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - //p' <<<"$help" | head -1)
 has_omp=0
-grep -A3 "^Installed packages" <<<"$help" | grep -qw OPENMP && has_omp=1
+sed -n '/^Installed packages/,/^List of individual/p' <<<"$help" | grep -qw OPENMP && has_omp=1
 mpi_flags=()
 if command -v mpirun >/dev/null; then
   mpirun --version 2>&1 | grep -q "Open MPI" && mpi_flags=(--bind-to core)
   [[ $(id -u) == 0 ]] && mpirun --version 2>&1 | grep -q "Open MPI" && mpi_flags+=(--allow-run-as-root)
 fi
+
+# Waits until the CPUs have been < 10 % busy for 2 consecutive seconds, at most $1 seconds.
+wait_idle() {
+  local max=$1 quiet=0 s a b
+  for ((s = 0; s < max; s++)); do
+    read -r _ a1 a2 a3 a4 a5 a6 a7 _ </proc/stat
+    sleep 1
+    read -r _ b1 b2 b3 b4 b5 b6 b7 _ </proc/stat
+    a=$(((b1 + b2 + b3 + b6 + b7) - (a1 + a2 + a3 + a6 + a7)))         # busy
+    b=$((a + (b4 + b5) - (a4 + a5)))                                  # total
+    if ((b > 0 && 10 * a < b)); then ((++quiet >= 2)) && return 0; else quiet=0; fi
+  done
+  echo "lammps_neighbors.sh: machine still busy after ${max}s, measuring anyway" >&2
+}
 
 # Median of its arguments (numbers).
 median() {
@@ -82,7 +100,7 @@ cores=$(nproc)
 commit=$(git -C "$src" rev-parse --short HEAD 2>/dev/null || echo unknown)
 [[ $commit != unknown && -n $(git -C "$src" status --porcelain --untracked-files=no 2>/dev/null) ]] && commit+="+dirty"
 {
-  echo "# machine=$host $cpu ($cores cores), threads=${threads// /;} as $parallel_mode, commit=$commit, lammps=$version"
+  echo "# machine=$host $cpu ($cores cores), threads=${threads// /;} as $parallel_mode, commit=$commit, lammps=$version, load=$(cut -d' ' -f1 /proc/loadavg)"
   echo "code,n,phi,threads,sorted,build_s,traversal_s,pairs_per_particle"
 } >"$csv"
 
@@ -122,6 +140,7 @@ for n in 10000 100000 1000000; do
           echo "thermo $steps"
           echo "run $steps"
         } >"$input"
+        ((wait_max > 0)) && wait_idle "$wait_max"
         builds_s=() pairs_s=() nbrs=
         for ((rep = 1; rep <= (n >= 1000000 ? 1 : repeat); rep++)); do
           log="$out/lammps/log.${tag}_r$rep"

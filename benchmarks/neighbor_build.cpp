@@ -24,7 +24,10 @@
 ///                summed at the end (zeroing and reduction are timed).
 ///
 /// Usage: clog_bench_neighbors [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]
-/// Writes DIR/neighbor_build.csv and prints a table.
+///                             [--wait-idle S]
+/// Writes DIR/neighbor_build.csv and prints a table. --wait-idle S: before each configuration,
+/// wait (at most S seconds) until the machine's CPUs have been < 10 % busy for 2 s in a row, so
+/// that other jobs on a shared machine do not distort the figures.
 
 #include <sys/utsname.h>
 
@@ -39,6 +42,8 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -68,11 +73,13 @@ struct Options {
   std::string out = ".";
   int reps = 0;  // 0: automatic (more for small N)
   std::vector<int> threads = {1, 2};
+  int wait_idle = 0;  // s; before each configuration, wait up to this long for an idle machine
 };
 
 [[noreturn]] void usage(const char* argv0, int rc) {
   std::cerr << "usage: " << argv0
-            << " [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]\n";
+            << " [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]"
+               " [--wait-idle S]\n";
   std::exit(rc);
 }
 
@@ -88,6 +95,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--min-n") o.min_n = static_cast<std::size_t>(std::stod(value()));
     else if (a == "--out") o.out = value();
     else if (a == "--reps") o.reps = std::stoi(value());
+    else if (a == "--wait-idle") o.wait_idle = std::stoi(value());
     else if (a == "--threads") {
       o.threads.clear();
       std::stringstream ss(value());
@@ -132,6 +140,32 @@ std::string commit() {
            .empty())
     c += "+dirty";
   return c;
+}
+
+/// Busy and total jiffies of all CPUs so far (/proc/stat), or {0, 0} if unreadable.
+std::pair<long long, long long> cpu_jiffies() {
+  std::ifstream stat("/proc/stat");
+  std::string cpu;
+  long long user = 0, nice = 0, sys = 0, idle = 0, iowait = 0, irq = 0, softirq = 0;
+  if (!(stat >> cpu >> user >> nice >> sys >> idle >> iowait >> irq >> softirq)) return {0, 0};
+  const long long busy = user + nice + sys + irq + softirq;
+  return {busy, busy + idle + iowait};
+}
+
+/// Waits until the CPUs have been < 10 % busy for 2 consecutive seconds, at most max_s seconds;
+/// returns false on time-out (the measurement then goes ahead on a busy machine).
+bool wait_idle(int max_s) {
+  int quiet = 0;
+  for (int s = 0; s < max_s; ++s) {
+    const auto a = cpu_jiffies();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    const auto b = cpu_jiffies();
+    const long long total = b.second - a.second;
+    if (total <= 0) return true;  // no /proc/stat: nothing to wait for
+    quiet = 10 * (b.first - a.first) < total ? quiet + 1 : 0;
+    if (quiet >= 2) return true;
+  }
+  return false;
 }
 
 double median(std::vector<double> v) {
@@ -245,8 +279,10 @@ int main(int argc, char** argv) {
     if (!thread_list.empty()) thread_list += ';';
     thread_list += std::to_string(t);
   }
+  std::string load = "unknown";
+  if (std::ifstream la("/proc/loadavg"); la) la >> load;
   csv << "# machine=" << machine_description() << ", threads=" << thread_list
-      << ", commit=" << commit() << "\n";
+      << ", commit=" << commit() << ", load=" << load << "\n";
   csv << "code,n,phi,threads,sorted,build_s,traversal_s,pairs_per_particle\n";
 
   std::printf("%8s %5s %3s %6s %10s %9s %10s %9s %8s\n", "n", "phi", "thr", "sorted", "build_ms",
@@ -274,6 +310,9 @@ int main(int argc, char** argv) {
       for (int is_sorted = 0; is_sorted <= 1; ++is_sorted) {
         clog::ParticleStore& store = is_sorted ? sorted : unsorted;
         for (const int nthreads : opt.threads) {
+          if (opt.wait_idle > 0 && !wait_idle(opt.wait_idle))
+            std::fprintf(stderr, "warning: machine still busy after %d s, measuring anyway\n",
+                         opt.wait_idle);
           omp_set_num_threads(nthreads);
           clog::NeighborList list(skin);
           const double build_s = median_time(reps, [&] { list.build(store, domain); });

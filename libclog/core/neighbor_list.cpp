@@ -105,6 +105,8 @@ void NeighborList::bin_particles(std::span<const Vec3> x, std::span<const double
   // Counting sort, stable: particles keep their store order inside a cell.
   cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) cell_particles_[cell_fill_[cell_of_[i]]++] = std::uint32_t(i);
+  sorted_ = true;  // is the store in cell order (as Simulation keeps it)? then index = position
+  for (std::size_t k = 0; k < n && sorted_; ++k) sorted_ = cell_particles_[k] == k;
   // Positions and radii in cell order: the pair search then streams through memory.
   cell_position_.resize(n);
   cell_radius_.resize(n);
@@ -129,13 +131,14 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
   // Threads pay off only for large sets; small ones (and a busy machine) are faster serial.
   const int nthreads = n < parallel_threshold ? 1 : omp_get_max_threads();
   thread_neighbors_.resize(nthreads);
+  thread_used_.resize(nthreads);
   offsets_.assign(n + 1, 0);
 
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num();
     auto& local = thread_neighbors_[t];
-    local.clear();
+    std::size_t used = 0;  // entries of `local` filled
     // Contiguous, deterministic chunk of particles per thread.
     const std::size_t begin = n * t / nthreads, end = n * (t + 1) / nthreads;
     // The 27 (or fewer) cells around the current one as ranges of cell_particles_, each with the
@@ -179,24 +182,34 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
       }
       const Vec3 xi = x[i];
       const double ri = r[i] + skin_;
-      std::uint32_t count = 0;
+      // Branch-free emission: every candidate is written, the cursor advances only for a pair.
+      // Room for all candidates is made first (the buffer only ever grows).
+      std::size_t candidates = 0;
+      for (int k = 0; k < ncells; ++k) candidates += cell_end[k] - cell_begin[k];
+      if (used + candidates > local.size()) local.resize(2 * (used + candidates));
+      std::uint32_t* const row_begin = local.data() + used;
+      std::uint32_t* out = row_begin;
       for (int k = 0; k < ncells; ++k) {
         // Image of x_i shifted next to this cell: d = x_i − (x_j + shift), no rounding per pair.
         const Vec3 xs = xi - cell_shift[k];
-        for (std::uint32_t m = cell_begin[k]; m < cell_end[k]; ++m) {
+        // In a store sorted by cell, index = position in cell order: the partners j > i are
+        // exactly the tail of each range, and the test j > i disappears.
+        const std::uint32_t first =
+            sorted_ ? std::clamp(std::uint32_t(i + 1), cell_begin[k], cell_end[k]) : cell_begin[k];
+        for (std::uint32_t m = first; m < cell_end[k]; ++m) {
           const std::uint32_t j = cell_particles_[m];
-          if (j <= i) continue;
           const double cut = ri + cell_radius_[m];
           const double d2 = minimum_image ? domain.displacement(xi, cell_position_[m]).squaredNorm()
                                           : (xs - cell_position_[m]).squaredNorm();
-          if (d2 < cut * cut) {
-            local.push_back(j);
-            ++count;
-          }
+          *out = j;
+          out += (d2 < cut * cut) & (sorted_ || j > i);
         }
       }
+      const auto count = std::uint32_t(out - row_begin);
+      used += count;
       offsets_[i + 1] = count;
     }
+    thread_used_[t] = used;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   neighbors_.resize(offsets_[n]);
@@ -204,8 +217,7 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
   {
     const int t = omp_get_thread_num();
     const std::size_t begin = n * t / nthreads;
-    std::copy(thread_neighbors_[t].begin(), thread_neighbors_[t].end(),
-              neighbors_.begin() + offsets_[begin]);
+    std::copy_n(thread_neighbors_[t].begin(), thread_used_[t], neighbors_.begin() + offsets_[begin]);
   }
   reference_position_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)

@@ -80,6 +80,8 @@ class NeighborList {
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> neighbors_;
   std::vector<std::vector<std::uint32_t>> thread_neighbors_;  // per-thread scratch, reused
+  std::vector<std::size_t> thread_used_;                      // entries used in each
+  bool sorted_ = false;  // particle i is the i-th in cell order
 };
 
 /// Reference O(N²) search of the same pairs, for tests only: (i, j) with i < j.
