@@ -291,9 +291,9 @@ int main(int argc, char** argv) try {
                     double(sim.inlet()->injected_count())});
   };
 
-  fmt::print("Example 01: frozen capture, X×Y×Z = 300×30×40 r_p, r_p = {} m, r_f = {} m\n", rp,
-             par.fiber_radius());
-  fmt::print("  t_end = {} r_f/U0 = {:.4g} s in {} steps of {} s\n", par.t_end_tilde, t_end,
+  fmt::print("Example 01: frozen capture, X×Y×Z = 300×30×40 r_p, r_p = {:.3g} m, r_f = {:.3g} m\n",
+             rp, par.fiber_radius());
+  fmt::print("  t_end = {} r_f/U0 = {:.4g} s in {} steps of {:.4g} s\n", par.t_end_tilde, t_end,
              std::llround((t_end - sim.time()) / numerics.time_step), numerics.time_step);
 
   // Step 9: the time loop. Frames at equal intervals; capture after every step.

@@ -233,17 +233,18 @@ void NeighborList::save(BinaryWriter& out) const {
   out.write_array(std::span<const Vec3>(reference_position_));
 }
 
-void NeighborList::load(BinaryReader& in, const ParticleStore& particles, const Domain& domain) {
+NeighborList NeighborList::restore(BinaryReader& in, const ParticleStore& particles,
+                                   const Domain& domain) {
   in.expect_tag("neighbor_list");
-  const auto skin = in.read<double>();
-  if (skin != skin_) throw_out_of_range("NeighborList::load", "skin", skin, fmt::format("{} (the scene's)", skin_));
+  NeighborList list(in.read<double>());
   const auto builds = in.read<std::uint64_t>();
-  std::vector<Vec3> ref;
-  in.read_array(ref);
-  if (ref.size() != particles.size())
-    throw Error("NeighborList::load: the state holds a different number of particles");
-  build_from(ref, particles, domain);  // the same positions give the same list, pair for pair
-  build_count_ = builds;
+  std::vector<Vec3> reference;
+  in.read_array(reference);
+  if (reference.size() != particles.size())
+    throw Error("NeighborList::restore: the state holds a different number of particles");
+  list.build_from(reference, particles, domain);  // the same positions give the same list
+  list.build_count_ = builds;
+  return list;
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(

@@ -169,16 +169,12 @@ void Simulation::load(BinaryReader& in) {
   builds_since_sort_ = builds_since_sort;
   particles_.load(in);
   if (in.read<bool>()) {
-    if (!neighbors_) {
-      neighbors_.emplace(params_.neighbor_skin > 0 ? params_.neighbor_skin : 1.0);
-      timer_neighbors_ = timers_.add("neighbour list");
-    }
-    // A skin chosen automatically is restored from the state rather than re-derived.
-    BinaryReader peek = in;
-    peek.expect_tag("neighbor_list");
-    const double skin = peek.read<double>();
-    if (neighbors_->skin() != skin) neighbors_.emplace(skin);
-    neighbors_->load(in, particles_, domain_);
+    NeighborList restored = NeighborList::restore(in, particles_, domain_);
+    if (params_.neighbor_skin > 0.0 && restored.skin() != params_.neighbor_skin)
+      throw_out_of_range("Simulation::load", "neighbor_skin", restored.skin(),
+                         fmt::format("{} (the scene's)", params_.neighbor_skin));
+    if (!neighbors_) timer_neighbors_ = timers_.add("neighbour list");
+    neighbors_.emplace(std::move(restored));
   }
   if (in.read<bool>() != inlet_.has_value())
     throw Error("Simulation::load: the checkpoint and the scene differ in having an inlet");

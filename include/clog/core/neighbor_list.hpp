@@ -50,10 +50,12 @@ class NeighborList {
   /// Number of builds so far (diagnostics and tests).
   std::uint64_t build_count() const { return build_count_; }
 
-  /// The state needed to rebuild exactly the same list after a restart: the positions at the last
-  /// build. load() then rebuilds from them.
+  /// The state needed to rebuild exactly the same list after a restart: the skin and the positions
+  /// at the last build.
   void save(BinaryWriter& out) const;
-  void load(BinaryReader& in, const ParticleStore& particles, const Domain& domain);
+  /// Rebuilds the saved list from the saved positions, pair for pair (same order, so sums over
+  /// pairs give the same bits as in the run that saved it).
+  static NeighborList restore(BinaryReader& in, const ParticleStore& particles, const Domain& domain);
 
  private:
   void build_from(std::span<const Vec3> positions, const ParticleStore& particles,
