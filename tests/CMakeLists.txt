@@ -20,5 +20,6 @@ function(clog_add_test_suite module)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(contact)
 add_subdirectory(io)
 add_subdirectory(package)

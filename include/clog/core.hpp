@@ -13,6 +13,7 @@
 #include "clog/core/integrator.hpp"
 #include "clog/core/neighbor_list.hpp"
 #include "clog/core/outlet.hpp"
+#include "clog/core/parallel.hpp"
 #include "clog/core/particle_store.hpp"
 #include "clog/core/progress.hpp"
 #include "clog/core/rng.hpp"

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <omp.h>
 
 #include "clog/core/error.hpp"
+#include "clog/core/parallel.hpp"
 #include "clog/core/serialization.hpp"
 
 namespace clog {
@@ -50,11 +50,15 @@ bool NeighborList::stale(const ParticleStore& particles, const Domain& domain) c
   const auto x = particles.position();
   const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = x.size();
-  int moved = 0;
-#pragma omp parallel for reduction(| : moved) schedule(static) if (n >= parallel_threshold)
-  for (std::size_t i = 0; i < n; ++i)
-    moved |= domain.displacement(x[i], reference_position_[i]).squaredNorm() > limit2;
-  return moved != 0;
+  const int nthreads = std::min(thread_count(n, parallel_threshold), 64);
+  int moved[64] = {};  // one flag per thread
+  parallel_region(nthreads, [&](int t, int nt) {
+    for (std::size_t i = n * t / nt, end = n * (t + 1) / nt; i < end; ++i)
+      moved[t] |= domain.displacement(x[i], reference_position_[i]).squaredNorm() > limit2;
+  });
+  for (int t = 0; t < nthreads; ++t)
+    if (moved[t]) return true;
+  return false;
 }
 
 bool NeighborList::update(const ParticleStore& particles, const Domain& domain) {
@@ -90,15 +94,14 @@ void NeighborList::bin_particles(std::span<const Vec3> x, std::span<const double
   const std::size_t ncells = std::size_t(ncell_[0]) * ncell_[1] * ncell_[2];
   cell_of_.resize(n);
   cell_start_.assign(ncells + 1, 0);
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, parallel_threshold, [&](std::size_t i) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
       const int k = static_cast<int>(std::floor((x[i][a] - domain.lo()[a]) * cell_size_inv_[a]));
       c[a] = std::clamp(k, 0, ncell_[a] - 1);  // open axes: stragglers go to the edge cells
     }
     cell_of_[i] = static_cast<std::uint32_t>((c[2] * ncell_[1] + c[1]) * ncell_[0] + c[0]);
-  }
+  });
   for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
   for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_particles_.resize(n);
@@ -110,11 +113,10 @@ void NeighborList::bin_particles(std::span<const Vec3> x, std::span<const double
   // Positions and radii in cell order: the pair search then streams through memory.
   cell_position_.resize(n);
   cell_radius_.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-  for (std::size_t k = 0; k < n; ++k) {
+  parallel_for(n, parallel_threshold, [&](std::size_t k) {
     cell_position_[k] = x[cell_particles_[k]];
     cell_radius_[k] = radius[cell_particles_[k]];
-  }
+  });
 }
 
 void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& particles,
@@ -129,14 +131,12 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
   for (int a = 0; a < 3; ++a) minimum_image |= domain.periodic(a) && ncell_[a] < 3;
 
   // Threads pay off only for large sets; small ones (and a busy machine) are faster serial.
-  const int nthreads = n < parallel_threshold ? 1 : omp_get_max_threads();
+  const int nthreads = thread_count(n, parallel_threshold);
   thread_neighbors_.resize(nthreads);
   thread_used_.resize(nthreads);
   offsets_.assign(n + 1, 0);
 
-#pragma omp parallel num_threads(nthreads)
-  {
-    const int t = omp_get_thread_num();
+  parallel_region(nthreads, [&](int t, int) {
     auto& local = thread_neighbors_[t];
     std::size_t used = 0;  // entries of `local` filled
     // Contiguous, deterministic chunk of particles per thread.
@@ -210,18 +210,15 @@ void NeighborList::build_from(std::span<const Vec3> x, const ParticleStore& part
       offsets_[i + 1] = count;
     }
     thread_used_[t] = used;
-  }
+  });
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   neighbors_.resize(offsets_[n]);
-#pragma omp parallel num_threads(nthreads)
-  {
-    const int t = omp_get_thread_num();
+  parallel_region(nthreads, [&](int t, int) {
     const std::size_t begin = n * t / nthreads;
     std::copy_n(thread_neighbors_[t].begin(), thread_used_[t], neighbors_.begin() + offsets_[begin]);
-  }
+  });
   reference_position_.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-  for (std::size_t i = 0; i < n; ++i) reference_position_[i] = x[i];
+  parallel_for(n, parallel_threshold, [&](std::size_t i) { reference_position_[i] = x[i]; });
   built_layout_version_ = particles.layout_version();
   ++build_count_;
 }

@@ -4,6 +4,7 @@
 /// std::vector and in plain structs).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products, rotations
 
 namespace clog {
 

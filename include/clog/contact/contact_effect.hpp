@@ -1,0 +1,82 @@
+#pragma once
+/// @file
+/// The contact effect: adhesive contact forces between all touching particles and between
+/// particles and walls, with per-contact history that survives re-sorting and neighbour rebuilds.
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "clog/contact/contact_model.hpp"
+#include "clog/contact/material.hpp"
+#include "clog/core/effect.hpp"
+
+namespace clog::contact {
+
+/// Parameters of a ContactEffect.
+struct ContactParams {
+  Material particles;  ///< material of every particle
+  Material walls;      ///< material of the walls (fibers)
+  ContactLaws laws;    ///< which laws are included
+  /// Fastest impact the scene can produce, m/s: sets the collision time and so the stable step.
+  double max_impact_speed = 1.0;
+  /// Stable step = collision time / safety_factor (20 resolves a Hertz impact to ~1% in e).
+  double safety_factor = 20.0;
+};
+
+/// Contact forces and torques (Effect "contact"). Pairs come from the neighbour list; each active
+/// contact keeps its ContactState, stored alongside the list and carried over by the pair's ids
+/// when the list is rebuilt or the store re-sorted. Wall contacts are keyed by (particle id, wall);
+/// at most 64 walls.
+class ContactEffect final : public Effect {
+ public:
+  explicit ContactEffect(const ContactParams& params);
+
+  std::string name() const override { return "contact (JKR)"; }
+  FieldSet required_fields() const override { return OptionalField::torque; }
+  bool needs_neighbors() const override { return true; }
+  std::optional<double> stable_time_step(const ParticleStore& particles) const override;
+  void add_forces(const StepContext& context, const ParticleStore& particles, ForceSink sink) override;
+  void save_state(BinaryWriter& out) const override;
+  void load_state(BinaryReader& in) override;
+
+  /// Number of particle–particle and particle–wall contacts after the last evaluation.
+  std::size_t pair_contacts() const { return pair_contacts_; }
+  std::size_t wall_contacts() const { return wall_state_.size(); }
+  const ContactParams& params() const { return params_; }
+
+  /// Collision time of the stiffest, fastest contact of particles of radius r and density ρ:
+  /// the Hertz duration t_c = 2.868 (m*² / (R E*² v))^{1/5} (Johnson 1985, Eq. 11.24) at
+  /// v = max_impact_speed, the JKR small-oscillation period 2π √(m*/k) around â = 1, and the
+  /// time δ_C / v to cross the adhesive neck's range at that speed, whichever is shortest (the
+  /// stable step is this divided by safety_factor).
+  double collision_time(double radius, double density) const;
+
+ private:
+  struct PairKey {
+    std::uint64_t lo, hi;
+    bool operator==(const PairKey&) const = default;
+  };
+  struct PairKeyHash {
+    std::size_t operator()(const PairKey& k) const {
+      return std::size_t(k.lo * 0x9e3779b97f4a7c15ull ^ (k.hi + 0x632be59bd9b4e019ull + (k.lo << 6)));
+    }
+  };
+  void remap_history(const ParticleStore& particles, const NeighborList& list);
+
+  ContactParams params_;
+  // History aligned with the neighbour list's pair slots; active_[k] says whether slot k touches.
+  std::vector<ContactState> pair_state_;
+  std::vector<std::uint8_t> active_;
+  std::vector<PairKey> slot_ids_;  // ids of the pair in each slot of the current list
+  std::uint64_t list_build_ = ~std::uint64_t{0};
+  std::uint64_t list_layout_ = ~std::uint64_t{0};
+  std::unordered_map<PairKey, ContactState, PairKeyHash> carried_;  // remap scratch / restart
+  std::unordered_map<std::uint64_t, ContactState> wall_state_;      // key: id × 64 + wall index
+  std::size_t pair_contacts_ = 0;
+  // Per-thread force and torque buffers for Newton's third law under OpenMP (allocated once).
+  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  std::vector<std::size_t> thread_contacts_;
+};
+
+}  // namespace clog::contact

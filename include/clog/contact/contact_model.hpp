@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// One adhesive contact, evaluated from its geometry, its kinematics and its history: JKR normal
+/// force, normal damping, and the spring-dashpot-sliders of sliding, twisting and rolling (the
+/// paper's Eqs. 6–8; Marshall 2009, J. Comput. Phys. 228, 1541, Sec. 3).
+
+#include <string_view>
+
+#include "clog/contact/material.hpp"
+#include "clog/core/vec3.hpp"
+
+namespace clog::contact {
+
+/// Which laws a contact model includes (the slots). A scene leaves out what it does not need:
+/// without adhesion the normal law is Hertz; a law switched off is not evaluated at all.
+struct ContactLaws {
+  bool adhesion = true;  ///< JKR (true) or Hertz (false) normal force
+  bool damping = true;   ///< normal and tangential dashpots
+  bool sliding = true;   ///< sliding spring-dashpot-slider (and its torque)
+  bool twisting = true;  ///< twisting spring-dashpot-slider
+  bool rolling = true;   ///< rolling spring-slider (needs adhesion: its stiffness is 4 F_C â^{3/2})
+};
+
+/// What a contact remembers between steps (stored per contact, keyed by the pair's ids).
+struct ContactState {
+  Vec3 sliding = Vec3::Zero();  ///< ξ_S, sliding spring displacement in the tangent plane, m
+  Vec3 rolling = Vec3::Zero();  ///< ξ_R, rolling displacement in the tangent plane, m
+  double twisting = 0.0;        ///< φ_T, twist angle of the spring, rad
+};
+
+/// Constants of one pair of bodies, computed once from PairProperties (per pair of radii).
+struct ContactConstants {
+  double radius, mass, modulus, shear_modulus;  ///< R, m*, E*, G*
+  double pull_off_force;      ///< F_C = 3πγR, N (0 without adhesion)
+  double a0;                  ///< a_0, m (JKR only)
+  double critical_overlap;    ///< δ_C, m (0 without adhesion)
+  double alpha;               ///< α(e)
+  double friction;            ///< τ_f
+  double rolling_limit;       ///< θ_crit R, m: largest rolling displacement
+};
+
+ContactConstants contact_constants(const PairProperties& pair, const ContactLaws& laws);
+
+/// Geometry and motion of the two bodies at a contact. Body j may be a wall (zero velocity).
+struct ContactKinematics {
+  Vec3 normal;             ///< n, unit vector from body j to body i
+  double overlap;          ///< δ = r_i + r_j − |x_i − x_j| (negative: a gap), m
+  Vec3 relative_velocity;  ///< v_i − v_j of the centres, m/s
+  Vec3 omega_i, omega_j;   ///< angular velocities, rad/s
+  double lever_i, lever_j; ///< distances from the centres to the contact point (r_i, r_j), m
+};
+
+/// Force on body i (body j receives −force) and the torques on both.
+struct ContactResult {
+  Vec3 force = Vec3::Zero();
+  Vec3 torque_i = Vec3::Zero();
+  Vec3 torque_j = Vec3::Zero();
+  double elastic_normal_force = 0.0;  ///< F_ne, N (> 0 repulsive)
+  double contact_radius = 0.0;        ///< a, m
+};
+
+/// Whether a contact exists: it forms at touch (δ >= 0) and, if it existed, persists while
+/// δ > −δ_C (JKR hysteresis). Without adhesion δ_C = 0.
+inline bool in_contact(double overlap, bool was_in_contact, const ContactConstants& c) {
+  return overlap >= 0.0 || (was_in_contact && overlap > -c.critical_overlap);
+}
+
+/// Evaluates the contact over a step dt, updating its history (springs integrated over dt, kept in
+/// the tangent plane as the contact rotates, truncated at the Coulomb-type limits of Eq. 8 when
+/// they slip). Order (as LAMMPS granular): normal force, damping, critical force, sliding,
+/// twisting, rolling. Call only when in_contact() holds.
+ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& laws,
+                               const ContactKinematics& k, ContactState& state, double dt);
+
+}  // namespace clog::contact

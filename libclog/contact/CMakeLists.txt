@@ -1,0 +1,8 @@
+clog_add_module(contact
+  SOURCES
+    contact_effect.cpp
+    contact_model.cpp
+    impact.cpp
+    jkr.cpp
+    material.cpp
+  PUBLIC_DEPENDS clog::core)

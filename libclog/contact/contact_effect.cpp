@@ -1,0 +1,249 @@
+#include "clog/contact/contact_effect.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "clog/contact/jkr.hpp"
+#include "clog/core/error.hpp"
+#include "clog/core/neighbor_list.hpp"
+#include "clog/core/parallel.hpp"
+#include "clog/core/serialization.hpp"
+#include "clog/core/wall.hpp"
+
+namespace clog {
+// ContactState is three plain vectors and a double: stored as its bytes in checkpoints.
+template <>
+inline constexpr bool is_bitwise_v<contact::ContactState> = true;
+}  // namespace clog
+
+namespace clog::contact {
+
+namespace {
+constexpr std::size_t parallel_threshold = 4096;  // particles
+constexpr double infinite = std::numeric_limits<double>::infinity();
+constexpr std::uint64_t max_walls = 64;
+}  // namespace
+
+ContactEffect::ContactEffect(const ContactParams& params) : params_(params) {
+  params.particles.validate("ContactEffect: particles");
+  params.walls.validate("ContactEffect: walls");
+  require_positive("ContactEffect", "max_impact_speed", params.max_impact_speed);
+  if (!(params.safety_factor >= 1.0))
+    throw_out_of_range("ContactEffect", "safety_factor", params.safety_factor, ">= 1");
+}
+
+double ContactEffect::collision_time(double radius, double density) const {
+  const double mass = 4.0 / 3.0 * pi * radius * radius * radius * density;
+  double t = infinite;
+  for (bool wall : {false, true}) {
+    const PairProperties p = wall ? combine(params_.particles, radius, mass, params_.walls, infinite, infinite)
+                                  : combine(params_.particles, radius, mass, params_.particles, radius, mass);
+    const double v = params_.max_impact_speed;
+    // Hertz impact duration (Johnson 1985, Eq. 11.24, with F = (4/3) E* √R δ^{3/2}).
+    t = std::min(t, 2.868 * std::pow(p.mass * p.mass / (p.radius * p.elastic_modulus * p.elastic_modulus * v), 0.2));
+    const ContactConstants c = contact_constants(p, params_.laws);
+    if (c.pull_off_force > 0.0) {
+      // Stiffness of the JKR contact at equilibrium (â = 1): dF/dδ = 1.8 F_C / (6^{1/3} δ_C).
+      const double k = 1.8 * c.pull_off_force / (cbrt6 * c.critical_overlap);
+      t = std::min(t, 2.0 * pi * std::sqrt(p.mass / k));
+      // The neck's range δ_C must be resolved at the fastest speed: the force jumps by (8/9) F_C
+      // at touch and by (5/9) F_C at break, and the step that straddles a jump errs by about
+      // F·v·Δt in energy, against the work of separation ~0.46 F_C δ_C.
+      t = std::min(t, c.critical_overlap / v);
+    }
+  }
+  return t;
+}
+
+std::optional<double> ContactEffect::stable_time_step(const ParticleStore& particles) const {
+  if (particles.empty()) return std::nullopt;
+  double step = infinite;
+  const auto r = particles.radius();
+  const auto m = particles.mass();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const double density = m[i] / (4.0 / 3.0 * pi * r[i] * r[i] * r[i]);
+    step = std::min(step, collision_time(r[i], density) / params_.safety_factor);
+  }
+  return step;
+}
+
+void ContactEffect::remap_history(const ParticleStore& particles, const NeighborList& list) {
+  // Carry the active contacts of the old list over by the pair's ids.
+  for (std::size_t k = 0; k < active_.size(); ++k)
+    if (active_[k]) carried_.emplace(slot_ids_[k], pair_state_[k]);
+  const auto id = particles.id();
+  const auto offsets = list.offsets();
+  const auto neighbors = list.neighbors();
+  const std::size_t pairs = list.pair_count();
+  slot_ids_.resize(pairs);
+  pair_state_.assign(pairs, ContactState{});
+  active_.assign(pairs, 0);
+  for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const std::uint64_t a = id[i], b = id[neighbors[k]];
+      slot_ids_[k] = {std::min(a, b), std::max(a, b)};
+      if (carried_.empty()) continue;
+      if (auto it = carried_.find(slot_ids_[k]); it != carried_.end()) {
+        pair_state_[k] = it->second;
+        active_[k] = 1;
+      }
+    }
+  // Contacts not found in the new list have separated beyond the skin: they are over.
+  carried_.clear();
+  list_build_ = list.build_count();
+  list_layout_ = particles.layout_version();
+}
+
+void ContactEffect::add_forces(const StepContext& context, const ParticleStore& particles,
+                               ForceSink sink) {
+  const NeighborList& list = *context.neighbors;
+  if (list.build_count() != list_build_ || particles.layout_version() != list_layout_)
+    remap_history(particles, list);
+  if (context.walls.size() > max_walls)
+    throw_out_of_range("ContactEffect", "number of walls", double(context.walls.size()), "<= 64");
+
+  const std::size_t n = particles.size();
+  const auto x = particles.position();
+  const auto v = particles.velocity();
+  const auto w = particles.angular_velocity();
+  const auto r = particles.radius();
+  const auto m = particles.mass();
+  const auto offsets = list.offsets();
+  const auto neighbors = list.neighbors();
+  const double dt = context.dt;
+  const Material& mat = params_.particles;
+  const ContactLaws& laws = params_.laws;
+
+  const int nthreads = thread_count(n, parallel_threshold);
+  if (nthreads > 1) {
+    thread_force_.resize(nthreads);
+    thread_torque_.resize(nthreads);
+  }
+  thread_contacts_.assign(nthreads, 0);
+
+  parallel_region(nthreads, [&](int t, int) {
+    // With one thread, write straight into the sink; otherwise into this thread's buffers.
+    Vec3* force = sink.force.data();
+    Vec3* torque = sink.torque.data();
+    if (nthreads > 1) {
+      thread_force_[t].assign(n, Vec3::Zero());
+      thread_torque_[t].assign(n, Vec3::Zero());
+      force = thread_force_[t].data();
+      torque = thread_torque_[t].data();
+    }
+    // One-entry cache of the pair constants: a monodisperse scene computes them once.
+    double cached_ri = -1, cached_rj = -1, cached_mi = -1, cached_mj = -1;
+    ContactConstants c{};
+    std::size_t contacts = 0;
+    // Contiguous chunks: the force arrays of neighbouring threads overlap little.
+    for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i) {
+      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const std::uint32_t j = neighbors[k];
+        const Vec3 d = context.domain.displacement(x[i], x[j]);
+        const double distance = d.norm();
+        const double overlap = r[i] + r[j] - distance;
+        if (overlap < 0.0 && !active_[k]) continue;  // the common case: apart, never touched
+        if (r[i] != cached_ri || r[j] != cached_rj || m[i] != cached_mi || m[j] != cached_mj) {
+          c = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), laws);
+          cached_ri = r[i], cached_rj = r[j], cached_mi = m[i], cached_mj = m[j];
+        }
+        if (!in_contact(overlap, active_[k] != 0, c)) {
+          active_[k] = 0;  // the neck broke: the contact and its history end
+          pair_state_[k] = ContactState{};
+          continue;
+        }
+        active_[k] = 1;
+        ++contacts;
+        const ContactKinematics kin{d / distance, overlap, v[i] - v[j], w[i], w[j], r[i], r[j]};
+        const ContactResult res = evaluate_contact(c, laws, kin, pair_state_[k], dt);
+        force[i] += res.force;
+        force[j] -= res.force;
+        torque[i] += res.torque_i;
+        torque[j] += res.torque_j;
+      }
+    }
+    thread_contacts_[t] = contacts;
+  });
+  if (nthreads > 1)
+    parallel_for(n, 0, [&](std::size_t i) {
+      for (int t = 0; t < nthreads; ++t) {
+        sink.force[i] += thread_force_[t][i];
+        sink.torque[i] += thread_torque_[t][i];
+      }
+    });
+  pair_contacts_ = 0;
+  for (std::size_t c : thread_contacts_) pair_contacts_ += c;
+
+  // Particle–wall contacts (serial: few particles touch a wall at once).
+  if (context.walls.empty()) return;
+  const auto id = particles.id();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t wi = 0; wi < context.walls.size(); ++wi) {
+      const WallProximity p = context.walls[wi]->proximity(x[i], context.domain);
+      const double overlap = r[i] - p.distance;
+      if (overlap < -0.5 * r[i]) continue;  // far from this wall (δ_C is a small fraction of r)
+      const std::uint64_t key = id[i] * max_walls + wi;
+      auto it = wall_state_.find(key);
+      const ContactConstants cw = contact_constants(
+          combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), laws);
+      if (!in_contact(overlap, it != wall_state_.end(), cw)) {
+        if (it != wall_state_.end()) wall_state_.erase(it);
+        continue;
+      }
+      if (it == wall_state_.end()) it = wall_state_.emplace(key, ContactState{}).first;
+      const ContactKinematics kin{p.normal, overlap, v[i], w[i], Vec3::Zero(), r[i], 0.0};
+      const ContactResult res = evaluate_contact(cw, laws, kin, it->second, dt);
+      sink.force[i] += res.force;
+      sink.torque[i] += res.torque_i;
+    }
+}
+
+void ContactEffect::save_state(BinaryWriter& out) const {
+  out.write_tag("contact history");
+  std::vector<PairKey> keys;
+  std::vector<ContactState> states;
+  for (std::size_t k = 0; k < active_.size(); ++k)
+    if (active_[k]) {
+      keys.push_back(slot_ids_[k]);
+      states.push_back(pair_state_[k]);
+    }
+  out.write_array(std::span<const PairKey>(keys));
+  out.write_array(std::span<const ContactState>(states));
+  // Wall contacts in key order, so that the file does not depend on the hash map's layout.
+  std::vector<std::pair<std::uint64_t, ContactState>> walls(wall_state_.begin(), wall_state_.end());
+  std::sort(walls.begin(), walls.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::uint64_t> wall_keys;
+  std::vector<ContactState> wall_states;
+  for (const auto& [key, state] : walls) {
+    wall_keys.push_back(key);
+    wall_states.push_back(state);
+  }
+  out.write_array(std::span<const std::uint64_t>(wall_keys));
+  out.write_array(std::span<const ContactState>(wall_states));
+}
+
+void ContactEffect::load_state(BinaryReader& in) {
+  in.expect_tag("contact history");
+  std::vector<PairKey> keys;
+  std::vector<ContactState> states;
+  in.read_array(keys);
+  in.read_array(states);
+  if (keys.size() != states.size()) throw Error("ContactEffect::load_state: inconsistent history");
+  // The list is remapped at the next evaluation: the carried contacts are found there by ids.
+  active_.clear();
+  carried_.clear();
+  for (std::size_t k = 0; k < keys.size(); ++k) carried_.emplace(keys[k], states[k]);
+  list_build_ = ~std::uint64_t{0};
+  std::vector<std::uint64_t> wall_keys;
+  std::vector<ContactState> wall_states;
+  in.read_array(wall_keys);
+  in.read_array(wall_states);
+  if (wall_keys.size() != wall_states.size()) throw Error("ContactEffect::load_state: inconsistent wall history");
+  wall_state_.clear();
+  for (std::size_t k = 0; k < wall_keys.size(); ++k) wall_state_.emplace(wall_keys[k], wall_states[k]);
+}
+
+}  // namespace clog::contact

@@ -1,0 +1,116 @@
+#include "clog/contact/contact_model.hpp"
+
+#include <cmath>
+
+#include "clog/contact/damping.hpp"
+#include "clog/contact/jkr.hpp"
+
+namespace clog::contact {
+
+ContactConstants contact_constants(const PairProperties& p, const ContactLaws& laws) {
+  ContactConstants c{};
+  c.radius = p.radius;
+  c.mass = p.mass;
+  c.modulus = p.elastic_modulus;
+  c.shear_modulus = p.shear_modulus;
+  const bool adhesive = laws.adhesion && p.surface_energy > 0.0;
+  c.pull_off_force = adhesive ? pull_off_force(p.surface_energy, p.radius) : 0.0;
+  c.a0 = adhesive ? equilibrium_contact_radius(p.surface_energy, p.radius, p.elastic_modulus) : 0.0;
+  c.critical_overlap = adhesive ? critical_overlap(c.a0, p.radius) : 0.0;
+  c.alpha = laws.damping ? damping_ratio_from_restitution(p.restitution) : 0.0;
+  c.friction = p.friction;
+  c.rolling_limit = p.rolling_angle * p.radius;
+  return c;
+}
+
+namespace {
+
+// Keeps a spring displacement in the tangent plane of the (rotated) contact with its length:
+// the rotate step of the spring-dashpot-slider (Luding 2008, Eq. 17; LAMMPS granular).
+Vec3 rotate_into_plane(const Vec3& spring, const Vec3& n) {
+  const double length2 = spring.squaredNorm();
+  if (length2 == 0.0) return spring;
+  const Vec3 in_plane = spring - spring.dot(n) * n;
+  const double in_plane2 = in_plane.squaredNorm();
+  return in_plane2 > 0.0 ? Vec3(in_plane * std::sqrt(length2 / in_plane2)) : Vec3::Zero();
+}
+
+}  // namespace
+
+ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& laws,
+                               const ContactKinematics& k, ContactState& state, double dt) {
+  ContactResult out;
+  const Vec3& n = k.normal;
+
+  // --- normal: JKR (Eq. 6) or Hertz, with the contact radius a ---
+  double a, F_ne, a_hat = 1.0;
+  if (c.pull_off_force > 0.0) {
+    a_hat = contact_radius_ratio(k.overlap / c.critical_overlap);
+    a = a_hat * c.a0;
+    F_ne = c.pull_off_force * jkr_normal_force_ratio(a_hat);
+  } else {
+    a = hertz_contact_radius(k.overlap, c.radius);
+    F_ne = hertz_normal_force(a, c.radius, c.modulus);
+  }
+  out.elastic_normal_force = F_ne;
+  out.contact_radius = a;
+
+  // --- damping: F_nd = −η_N v_n, η_N = α √(2 m* k_N) (Eq. 6; see damping.hpp for the 2) ---
+  const double v_n = k.relative_velocity.dot(n);
+  const double eta_N = c.alpha > 0.0 ? normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(a, c.modulus)) : 0.0;
+  out.force = (F_ne - eta_N * v_n) * n;
+
+  // --- critical force of the sliders (Eq. 8): F_S,crit = τ_f |F_ne + 2 F_C| ---
+  const double F_S_crit = c.friction * std::abs(F_ne + 2.0 * c.pull_off_force);
+  // Tangential stiffness k_T = 8 G* a and dashpot η_T = η_N (Marshall 2009, Eqs. 18–19).
+  const double k_T = 8.0 * c.shear_modulus * a;
+  const double eta_T = eta_N;
+
+  // --- sliding (Eq. 7, first line) ---
+  if (laws.sliding) {
+    // Velocity of i's surface relative to j's at the contact point, tangential part.
+    const Vec3 v_c = k.relative_velocity - (k.lever_i * k.omega_i + k.lever_j * k.omega_j).cross(n);
+    const Vec3 v_s = v_c - v_c.dot(n) * n;
+    state.sliding = rotate_into_plane(state.sliding, n) + v_s * dt;  // rotate, then increment
+    Vec3 F_S = -k_T * state.sliding - eta_T * v_s;                   // trial force
+    const double magnitude = F_S.norm();
+    if (magnitude > F_S_crit) {  // slip: force at the limit, spring rewritten to match it
+      F_S *= F_S_crit / magnitude;
+      state.sliding = k_T > 0.0 ? Vec3(-(F_S + eta_T * v_s) / k_T) : Vec3::Zero();
+    }
+    out.force += F_S;
+    // The force acts at the contact point, −r_i n from i and +r_j n from j.
+    out.torque_i += (-k.lever_i * n).cross(F_S);
+    out.torque_j += (-k.lever_j * n).cross(F_S);  // = (r_j n) × (−F_S)
+  }
+
+  // --- twisting (Eq. 7, second line): k_Q = k_T a²/2, η_Q = η_T a²/2, limit 3π a F_S,crit/16 ---
+  if (laws.twisting) {
+    const double Omega_T = (k.omega_i - k.omega_j).dot(n);
+    state.twisting += Omega_T * dt;
+    const double k_Q = 0.5 * k_T * a * a, eta_Q = 0.5 * eta_T * a * a;
+    double M_T = -k_Q * state.twisting - eta_Q * Omega_T;
+    const double M_T_crit = 3.0 * pi * a * F_S_crit / 16.0;
+    if (std::abs(M_T) > M_T_crit) {
+      M_T = std::copysign(M_T_crit, M_T);
+      state.twisting = k_Q > 0.0 ? -(M_T + eta_Q * Omega_T) / k_Q : 0.0;
+    }
+    out.torque_i += M_T * n;
+    out.torque_j -= M_T * n;
+  }
+
+  // --- rolling (Eq. 7, third line): M_R = 4 F_C â^{3/2} (n × ξ_R), |ξ_R| <= θ_crit R (Eq. 8) ---
+  if (laws.rolling && c.pull_off_force > 0.0) {
+    // Rolling velocity v_L = −R (Ω_i − Ω_j) × n (Marshall 2009 Eq. 24, equal-curvature form).
+    const Vec3 v_L = -c.radius * (k.omega_i - k.omega_j).cross(n);
+    state.rolling = rotate_into_plane(state.rolling, n) + v_L * dt;
+    const double length = state.rolling.norm();
+    if (length > c.rolling_limit) state.rolling *= c.rolling_limit / length;  // rolls irreversibly
+    const Vec3 M_R = 4.0 * c.pull_off_force * a_hat * std::sqrt(a_hat) * n.cross(state.rolling);
+    out.torque_i += M_R;
+    out.torque_j -= M_R;
+  }
+  return out;
+}
+
+}  // namespace clog::contact

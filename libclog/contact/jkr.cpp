@@ -1,0 +1,23 @@
+#include "clog/contact/jkr.hpp"
+
+#include <algorithm>
+
+namespace clog::contact {
+
+double contact_radius_ratio(double overlap_ratio_value) {
+  const double c = std::max(overlap_ratio_value, -1.0) / cbrt6;
+  // f(s) = s⁴ − (2/3)s − c/2 is convex and increasing for s >= 6^{−1/3}, where the root lies.
+  // Start right of the root (for s >= 1, f(s) >= s⁴/3 − c/2) and Newton decreases monotonically
+  // onto it: quadratically, or linearly (halving the error) next to the double root at δ = −δ_C.
+  double s = std::max(1.0, std::sqrt(std::sqrt(std::max(1.5 * c, 0.0))));
+  for (int iteration = 0; iteration < 80; ++iteration) {
+    const double fs = s * s * s * s - (2.0 / 3.0) * s - 0.5 * c;
+    if (fs <= 0.0) break;  // on the root to round-off
+    const double step = fs / (4.0 * s * s * s - 2.0 / 3.0);
+    s -= step;
+    if (step <= 2e-16 * s) break;
+  }
+  return s * s;
+}
+
+}  // namespace clog::contact
