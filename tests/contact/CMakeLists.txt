@@ -4,4 +4,4 @@ clog_add_test_suite(contact
     test_impacts.cpp
     test_resistance.cpp
     test_history_stability.cpp
-  LIBS clog::contact)
+  LIBS clog::contact clog::io)

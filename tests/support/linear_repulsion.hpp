@@ -65,3 +65,20 @@ class ConstantTorque final : public Effect {
 };
 
 }  // namespace clog::testing
+
+namespace clog::testing {
+
+/// A constant force on every particle.
+class ConstantForce final : public Effect {
+ public:
+  explicit ConstantForce(const Vec3& force) : force_(force) {}
+  std::string name() const override { return "constant force"; }
+  void add_forces(const StepContext&, const ParticleStore& p, ForceSink sink) override {
+    for (std::size_t i = 0; i < p.size(); ++i) sink.force[i] += force_;
+  }
+
+ private:
+  Vec3 force_;
+};
+
+}  // namespace clog::testing
