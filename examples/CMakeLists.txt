@@ -1,2 +1,3 @@
 # Literate example drivers; each folder also builds on its own against an installed libclog.
 add_subdirectory(01_frozen_capture)
+add_subdirectory(02_collision)

@@ -51,8 +51,9 @@ ImpactResult simulate_impact(const ImpactSetup& s) {
   const double t_touch = sim.time();
   // In contact until the neck breaks. The sphere is captured when, still attached, it turns back
   // towards the other body after having started to separate: it is then bound in the adhesive
-  // well (Thornton & Ning 1998). A time limit catches anything slower.
-  const double time_limit = t_touch + 500.0 * t_c;
+  // well (Thornton & Ning 1998). A time limit catches anything slower: 10⁴ collision times (t_c
+  // may be the short neck-crossing time δ_C/v, so fewer would cut long contacts short).
+  const double time_limit = t_touch + 1e4 * t_c;
   bool separating = false;
   while (touching() && sim.time() < time_limit) {
     sim.step();

@@ -21,9 +21,9 @@ struct ImpactSetup {
 struct ImpactResult {
   double rebound_speed = 0.0;      ///< relative separation speed after the contact breaks, m/s
   double restitution = 0.0;        ///< rebound / approach speed (0 if stuck)
-  double contact_time = 0.0;       ///< from touch to break, s (or until stopped if stuck)
+  double contact_time = 0.0;       ///< from touch to break, s (if stuck: to the capture)
   double max_tensile_force = 0.0;  ///< largest attractive contact force during the impact, N
-  bool stuck = false;              ///< captured: turned back while attached (or 500 t_c in contact)
+  bool stuck = false;              ///< captured: turned back while attached (or 10⁴ t_c in contact)
   double time_step = 0.0;          ///< the step used, s
 };
 
