@@ -84,8 +84,24 @@ void Simulation::compute_forces(double t, std::uint64_t step) {
   forces_current_ = true;
 }
 
+void Simulation::check_time_step() {
+  if (params_.time_step_check == TimeStepCheck::off || time_step_warned_) return;
+  for (std::size_t e = 0; e < effects_.size(); ++e) {
+    const auto stable = effects_[e].stable_time_step(particles_);
+    if (!stable || params_.time_step <= *stable) continue;
+    const std::string message = fmt::format(
+        "Simulation: time_step = {:.4g} s exceeds the stable step {:.4g} s of effect '{}'",
+        params_.time_step, *stable, effects_[e].name());
+    if (params_.time_step_check == TimeStepCheck::error) throw Error(message);
+    fmt::print(stderr, "warning: {} (results may be inaccurate or unstable)\n", message);
+    time_step_warned_ = true;
+    return;
+  }
+}
+
 void Simulation::step() {
   const double dt = params_.time_step;
+  if (step_ % 1000 == 0) check_time_step();
   if (!forces_current_) {
     update_neighbors();
     compute_forces(time_, step_);

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <clog/contact.hpp>
+#include <clog/core.hpp>
 
 using namespace clog;
 using namespace clog::contact;
@@ -116,4 +117,63 @@ TEST_CASE("damped adhesive impacts stick below a higher critical speed and e ris
     previous = r.restitution;
   }
   CHECK(previous > 0.6);  // approaches e = 0.7 at high speed, where adhesion is negligible
+}
+
+TEST_CASE("in an isolated contact the mechanical energy never increases") {
+  // Kinetic energy of the relative motion plus the elastic and surface energy of the neck,
+  // U(δ) = ∫_{−δ_C}^{δ} F_ne dδ' (F_ne = dU/dδ, integrated here by the trapezoidal rule on the
+  // JKR closed form — the library never computes U). With damping E must not grow (up to the
+  // integrator's O(Δt²) wobble, 1e-3 E); without damping it must be conserved to 1%.
+  for (bool damping : {true, false}) {
+    Material m;
+    m.surface_energy = 10e-3;
+    ContactParams params;
+    params.particles = params.walls = m;
+    params.laws.damping = damping;
+    params.max_impact_speed = 2.0;
+    const double r = 1e-6, rho = 2500;
+    const ContactEffect probe(params);
+    const Domain d(Vec3::Constant(-20 * r), Vec3::Constant(20 * r), {false, false, false});
+    Simulation sim(d, {.time_step = probe.collision_time(r, rho) / 100, .neighbor_skin = 0.5 * r});
+    sim.add_particle({.position = Vec3(-1.01 * r, 0, 0), .velocity = Vec3(1, 0, 0), .radius = r, .density = rho});
+    sim.add_particle({.position = Vec3(1.01 * r, 0, 0), .velocity = Vec3(-1, 0, 0), .radius = r, .density = rho});
+    const auto& effect = static_cast<const ContactEffect&>(sim.add_effect<ContactEffect>(params));
+    const double mass = sim.particles().mass()[0];
+    const auto c = contact_constants(combine(m, r, mass, m, r, mass), params.laws);
+    auto F = [&](double delta) {
+      return c.pull_off_force * jkr_normal_force_ratio(contact_radius_ratio(delta / c.critical_overlap));
+    };
+    auto U = [&](double delta) {
+      const int n = 4000;
+      const double lo = -c.critical_overlap, h = (delta - lo) / n;
+      double sum = 0.5 * (F(lo) + F(delta));
+      for (int k = 1; k < n; ++k) sum += F(lo + k * h);
+      return sum * h;
+    };
+    auto energy = [&] {
+      const auto& p = sim.particles();
+      const double delta = 2 * r - (p.position()[1] - p.position()[0]).norm();
+      const Vec3 dv = p.velocity()[1] - p.velocity()[0];
+      return 0.25 * mass * dv.squaredNorm() + U(delta);  // ½ m* v², m* = m/2
+    };
+    while (effect.pair_contacts() == 0) sim.step();
+    const double e0 = energy();
+    double highest = e0, last = e0;
+    int steps = 0;
+    while (effect.pair_contacts() > 0 && steps++ < 20000) {
+      sim.step();
+      if (effect.pair_contacts() == 0) break;
+      last = energy();
+      highest = std::max(highest, last);
+    }
+    INFO("damping " << damping << ": E0 = " << e0 << " J, highest " << highest << ", last " << last);
+    REQUIRE(steps > 50);  // the contact was resolved in time
+    if (damping) {
+      CHECK(highest <= e0 * (1 + 1e-3));
+      CHECK(last < 0.8 * e0);  // and energy was dissipated (e = 0.7 at this speed)
+    } else {
+      CHECK(highest <= e0 * 1.01);
+      CHECK(last >= e0 * 0.99);
+    }
+  }
 }

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <clog/contact.hpp>
+#include <clog/core.hpp>
 
 using namespace clog;
 using namespace clog::contact;
@@ -122,4 +123,21 @@ TEST_CASE("bad material parameters are refused") {
   ContactParams params;
   params.particles = m;
   CHECK_THROWS_WITH(ContactEffect(params), Catch::Contains("youngs_modulus = 0"));
+}
+
+TEST_CASE("a time step too large for the contacts is reported, or refused on request") {
+  ContactParams params;
+  const ContactEffect probe(params);
+  const double r = 1e-6, stable = probe.collision_time(r, 2500) / params.safety_factor;
+  for (auto check : {TimeStepCheck::warn, TimeStepCheck::error}) {
+    Simulation sim(Domain(Vec3::Zero(), Vec3::Constant(1e-5), {true, true, true}),
+                   {.time_step = 3 * stable, .time_step_check = check});
+    sim.add_particle({.position = Vec3::Constant(5e-6), .radius = r, .density = 2500});
+    sim.add_effect<ContactEffect>(params);
+    if (check == TimeStepCheck::error)
+      CHECK_THROWS_WITH(sim.step(), Catch::Contains("exceeds the stable step") &&
+                                        Catch::Contains("contact (JKR)"));
+    else
+      CHECK_NOTHROW(sim.step());  // warns on stderr once
+  }
 }

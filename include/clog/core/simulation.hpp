@@ -19,6 +19,13 @@
 
 namespace clog {
 
+/// What a Simulation does when its time step exceeds the stable step of an effect.
+enum class TimeStepCheck {
+  warn,   ///< one warning on stderr naming the effect and both steps (the default)
+  error,  ///< clog::Error
+  off,    ///< nothing
+};
+
 /// Numerical settings of a Simulation.
 struct SimulationParams {
   double time_step = 0.0;  ///< particle time step Δt_p, s (> 0)
@@ -27,6 +34,8 @@ struct SimulationParams {
   /// Re-sort the store by neighbour cell every k-th neighbour build (0: never). Sorting makes the
   /// pair loops cache-friendly; indices change, ids do not.
   int sort_every_builds = 10;
+  /// Checked at the first step and every 1000 steps (the particle set may change).
+  TimeStepCheck time_step_check = TimeStepCheck::warn;
 };
 
 /// The particle side of a scene (DESIGN.md "One coupled step", step 2): particles in a domain with
@@ -84,6 +93,7 @@ class Simulation {
 
  private:
   void update_neighbors();
+  void check_time_step();
   void compute_forces(double t, std::uint64_t step);
 
   Domain domain_;
@@ -101,6 +111,7 @@ class Simulation {
   std::uint64_t step_ = 0;
   std::uint64_t builds_since_sort_ = 0;
   bool forces_current_ = false;  // force() holds the forces of the current state
+  bool time_step_warned_ = false;
 };
 
 }  // namespace clog
