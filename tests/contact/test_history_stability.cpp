@@ -153,3 +153,31 @@ TEST_CASE("hard cases stay finite and conserve momentum") {
     CHECK(seam == Approx(inside).epsilon(1e-9));
   }
 }
+
+TEST_CASE("impacts on a fiber across the periodic seam rebound with the target e") {
+  // The paper's fiber: a CylinderWall along z on the y = 0 seam of a domain periodic in y and z.
+  // A sphere approaching from y < 0 (i.e. from y = Y − ...) meets the fiber's image; without
+  // adhesion the Hertz restitution does not depend on the curvature, so e_out = e within 2%.
+  ContactParams params;
+  params.particles.surface_energy = params.walls.surface_energy = 0.0;
+  params.max_impact_speed = 0.5;
+  const double rf = 10 * r;
+  const Domain d(Vec3::Zero(), Vec3(300 * r, 30 * r, 40 * r), {false, true, true});
+  const ContactEffect probe(params);
+  Simulation sim(d, {.time_step = probe.collision_time(r, rho) / 20, .neighbor_skin = 0.5 * r});
+  sim.add_wall(std::make_unique<CylinderWall>(Vec3(100 * r, 0, 0), Vec3(0, 0, 1), rf));
+  // Head-on towards the axis, along +y, starting just below the seam (at y = 30 r − …).
+  sim.add_particle({.position = Vec3(100 * r, 30 * r - rf - 1.2 * r, 7 * r), .velocity = Vec3(0, 0.5, 0),
+                    .radius = r, .density = rho});
+  sim.add_effect<ContactEffect>(params);
+  const auto& fiber = *sim.walls()[0];
+  for (int s = 0; s < 20000; ++s) {  // until it has rebounded and left the contact
+    sim.step();
+    const auto& p = sim.particles();
+    if (p.velocity()[0][1] < 0 && fiber.proximity(p.position()[0], d).distance > 1.05 * r) break;
+  }
+  const Vec3 v = sim.particles().velocity()[0];
+  CHECK(v.allFinite());
+  CHECK(-v[1] / 0.5 == Approx(0.7).epsilon(0.02));
+  CHECK(std::abs(v[0]) < 1e-9);  // head-on: no sideways kick
+}
