@@ -45,7 +45,10 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
   // --- normal: JKR (Eq. 6) or Hertz, with the contact radius a ---
   double a, F_ne, a_hat = 1.0;
   if (c.pull_off_force > 0.0) {
-    a_hat = contact_radius_ratio(k.overlap / c.critical_overlap);
+    const double ratio = k.overlap / c.critical_overlap;
+    a_hat = state.contact_radius_ratio > 0.0 ? contact_radius_ratio(ratio, state.contact_radius_ratio)
+                                             : contact_radius_ratio(ratio);
+    state.contact_radius_ratio = a_hat;
     a = a_hat * c.a0;
     F_ne = c.pull_off_force * jkr_normal_force_ratio(a_hat);
   } else {

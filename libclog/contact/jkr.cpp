@@ -4,12 +4,10 @@
 
 namespace clog::contact {
 
-double contact_radius_ratio(double overlap_ratio_value) {
-  const double c = std::max(overlap_ratio_value, -1.0) / cbrt6;
-  // f(s) = s⁴ − (2/3)s − c/2 is convex and increasing for s >= 6^{−1/3}, where the root lies.
-  // Start right of the root (for s >= 1, f(s) >= s⁴/3 − c/2) and Newton decreases monotonically
-  // onto it: quadratically, or linearly (halving the error) next to the double root at δ = −δ_C.
-  double s = std::max(1.0, std::sqrt(std::sqrt(std::max(1.5 * c, 0.0))));
+namespace {
+
+// Newton on f(s) = s⁴ − (2/3)s − c/2 from a start s right of the root (see jkr.hpp).
+double newton_from_right(double s, double c) {
   for (int iteration = 0; iteration < 80; ++iteration) {
     const double fs = s * s * s * s - (2.0 / 3.0) * s - 0.5 * c;
     if (fs <= 0.0) break;  // on the root to round-off
@@ -17,6 +15,31 @@ double contact_radius_ratio(double overlap_ratio_value) {
     s -= step;
     if (step <= 2e-16 * s) break;
   }
+  return s;
+}
+
+constexpr double s_break = 0.5503212081491045;  // 6^{−1/3}, where f' = 0
+
+}  // namespace
+
+double contact_radius_ratio(double overlap_ratio_value) {
+  const double c = std::max(overlap_ratio_value, -1.0) / cbrt6;
+  // f(s) = s⁴ − (2/3)s − c/2 is convex and increasing for s >= 6^{−1/3}, where the root lies.
+  // Start right of the root (for s >= 1, f(s) >= s⁴/3 − c/2) and Newton decreases monotonically
+  // onto it: quadratically, or linearly (halving the error) next to the double root at δ = −δ_C.
+  const double s = newton_from_right(std::max(1.0, std::sqrt(std::sqrt(std::max(1.5 * c, 0.0)))), c);
+  return s * s;
+}
+
+double contact_radius_ratio(double overlap_ratio_value, double guess) {
+  const double c = std::max(overlap_ratio_value, -1.0) / cbrt6;
+  double s = std::sqrt(guess);
+  if (!(s > 1.05 * s_break)) return contact_radius_ratio(overlap_ratio_value);  // f' too small
+  const double fs = s * s * s * s - (2.0 / 3.0) * s - 0.5 * c;
+  if (fs < 0.0) {  // left of the root: one Newton step lands right of it (convexity)
+    s -= fs / (4.0 * s * s * s - 2.0 / 3.0);
+  }
+  s = newton_from_right(s, c);
   return s * s;
 }
 

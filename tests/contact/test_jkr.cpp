@@ -141,3 +141,12 @@ TEST_CASE("a time step too large for the contacts is reported, or refused on req
       CHECK_NOTHROW(sim.step());  // warns on stderr once
   }
 }
+
+TEST_CASE("the warm-started inversion gives the cold-start root from any guess") {
+  for (double d = -1.0; d < 100; d += 0.01)
+    for (double guess : {0.31, 0.5, 0.763, 1.0, 2.0, 10.0}) {
+      const double cold = contact_radius_ratio(d), warm = contact_radius_ratio(d, guess);
+      REQUIRE(overlap_ratio(warm) == Approx(d).margin(1e-13 * std::max(1.0, std::abs(d))));
+      REQUIRE(warm == Approx(cold).epsilon(d > -0.999 ? 1e-13 : 1e-7));
+    }
+}

@@ -26,6 +26,7 @@ struct ContactState {
   Vec3 sliding = Vec3::Zero();  ///< ξ_S, sliding spring displacement in the tangent plane, m
   Vec3 rolling = Vec3::Zero();  ///< ξ_R, rolling displacement in the tangent plane, m
   double twisting = 0.0;        ///< φ_T, twist angle of the spring, rad
+  double contact_radius_ratio = 0.0;  ///< â of the last evaluation (0: new contact), warm start
 };
 
 /// Constants of one pair of bodies, computed once from PairProperties (per pair of radii).
