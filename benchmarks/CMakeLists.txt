@@ -8,3 +8,15 @@ target_link_libraries(clog_bench_neighbors PRIVATE clog::core)
 target_compile_definitions(clog_bench_neighbors PRIVATE
   CLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clog_set_warnings(clog_bench_neighbors)
+
+# Contact effect in a dense adhesive cake (compared with LAMMPS by benchmarks/run_contact.sh).
+add_executable(clog_bench_contact contact_cake.cpp)
+target_link_libraries(clog_bench_contact PRIVATE clog::contact)
+target_compile_definitions(clog_bench_contact PRIVATE CLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+clog_set_warnings(clog_bench_contact)
+
+# Accuracy of the effective restitution against the time step, and its cost in wall time.
+add_executable(clog_bench_restitution restitution_accuracy.cpp)
+target_link_libraries(clog_bench_restitution PRIVATE clog::contact)
+target_compile_definitions(clog_bench_restitution PRIVATE CLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+clog_set_warnings(clog_bench_restitution)

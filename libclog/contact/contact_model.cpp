@@ -18,6 +18,7 @@ ContactConstants contact_constants(const PairProperties& p, const ContactLaws& l
   c.a0 = adhesive ? equilibrium_contact_radius(p.surface_energy, p.radius, p.elastic_modulus) : 0.0;
   c.critical_overlap = adhesive ? critical_overlap(c.a0, p.radius) : 0.0;
   c.alpha = laws.damping ? damping_ratio_from_restitution(p.restitution) : 0.0;
+  c.damping_scale = normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(c.a0, c.modulus));
   c.friction = p.friction;
   c.rolling_limit = p.rolling_angle * p.radius;
   return c;
@@ -26,11 +27,13 @@ ContactConstants contact_constants(const PairProperties& p, const ContactLaws& l
 namespace {
 
 // Keeps a spring displacement in the tangent plane of the (rotated) contact with its length:
-// the rotate step of the spring-dashpot-slider (Luding 2008, Eq. 17; LAMMPS granular).
+// the rotate step of the spring-dashpot-slider (Luding 2008, Eq. 17; LAMMPS granular). When the
+// normal has hardly turned the projection alone is kept (the length changes by < 1e-12).
 Vec3 rotate_into_plane(const Vec3& spring, const Vec3& n) {
+  const double along = spring.dot(n);
+  const Vec3 in_plane = spring - along * n;
   const double length2 = spring.squaredNorm();
-  if (length2 == 0.0) return spring;
-  const Vec3 in_plane = spring - spring.dot(n) * n;
+  if (along * along <= 1e-12 * length2) return in_plane;
   const double in_plane2 = in_plane.squaredNorm();
   return in_plane2 > 0.0 ? Vec3(in_plane * std::sqrt(length2 / in_plane2)) : Vec3::Zero();
 }
@@ -43,24 +46,26 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
   const Vec3& n = k.normal;
 
   // --- normal: JKR (Eq. 6) or Hertz, with the contact radius a ---
-  double a, F_ne, a_hat = 1.0;
+  // s = â^{1/2} serves F_ne = 4 F_C â (â² − s), η_N = damping_scale·s and the rolling stiffness
+  // 4 F_C â s: one square root instead of three.
+  double a, F_ne, a_hat = 1.0, root = 1.0, eta_N;
   if (c.pull_off_force > 0.0) {
-    const double ratio = k.overlap / c.critical_overlap;
-    a_hat = state.contact_radius_ratio > 0.0 ? contact_radius_ratio(ratio, state.contact_radius_ratio)
-                                             : contact_radius_ratio(ratio);
-    state.contact_radius_ratio = a_hat;
+    root = contact_radius_root(k.overlap / c.critical_overlap, state.contact_radius_root);
+    state.contact_radius_root = root;
+    a_hat = root * root;
     a = a_hat * c.a0;
-    F_ne = c.pull_off_force * jkr_normal_force_ratio(a_hat);
+    F_ne = 4.0 * c.pull_off_force * a_hat * (a_hat * a_hat - root);
+    eta_N = c.damping_scale * root;
   } else {
     a = hertz_contact_radius(k.overlap, c.radius);
     F_ne = hertz_normal_force(a, c.radius, c.modulus);
+    eta_N = c.alpha > 0.0 ? normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(a, c.modulus)) : 0.0;
   }
   out.elastic_normal_force = F_ne;
   out.contact_radius = a;
 
   // --- damping: F_nd = −η_N v_n, η_N = α √(2 m* k_N) (Eq. 6; see damping.hpp for the 2) ---
   const double v_n = k.relative_velocity.dot(n);
-  const double eta_N = c.alpha > 0.0 ? normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(a, c.modulus)) : 0.0;
   out.force = (F_ne - eta_N * v_n) * n;
 
   // --- critical force of the sliders (Eq. 8): F_S,crit = τ_f |F_ne + 2 F_C| ---
@@ -76,9 +81,9 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
     const Vec3 v_s = v_c - v_c.dot(n) * n;
     state.sliding = rotate_into_plane(state.sliding, n) + v_s * dt;  // rotate, then increment
     Vec3 F_S = -k_T * state.sliding - eta_T * v_s;                   // trial force
-    const double magnitude = F_S.norm();
-    if (magnitude > F_S_crit) {  // slip: force at the limit, spring rewritten to match it
-      F_S *= F_S_crit / magnitude;
+    const double magnitude2 = F_S.squaredNorm();
+    if (magnitude2 > F_S_crit * F_S_crit) {  // slip: force at the limit, spring rewritten to match
+      F_S *= F_S_crit / std::sqrt(magnitude2);
       state.sliding = k_T > 0.0 ? Vec3(-(F_S + eta_T * v_s) / k_T) : Vec3::Zero();
     }
     out.force += F_S;
@@ -107,9 +112,10 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
     // Rolling velocity v_L = −R (Ω_i − Ω_j) × n (Marshall 2009 Eq. 24, equal-curvature form).
     const Vec3 v_L = -c.radius * (k.omega_i - k.omega_j).cross(n);
     state.rolling = rotate_into_plane(state.rolling, n) + v_L * dt;
-    const double length = state.rolling.norm();
-    if (length > c.rolling_limit) state.rolling *= c.rolling_limit / length;  // rolls irreversibly
-    const Vec3 M_R = 4.0 * c.pull_off_force * a_hat * std::sqrt(a_hat) * n.cross(state.rolling);
+    const double length2 = state.rolling.squaredNorm();
+    if (length2 > c.rolling_limit * c.rolling_limit)  // rolls irreversibly: spring at its limit
+      state.rolling *= c.rolling_limit / std::sqrt(length2);
+    const Vec3 M_R = 4.0 * c.pull_off_force * a_hat * root * n.cross(state.rolling);
     out.torque_i += M_R;
     out.torque_j -= M_R;
   }

@@ -13,7 +13,9 @@ double newton_from_right(double s, double c) {
     if (fs <= 0.0) break;  // on the root to round-off
     const double step = fs / (4.0 * s * s * s - 2.0 / 3.0);
     s -= step;
-    if (step <= 2e-16 * s) break;
+    // Quadratic convergence: after a step of 1e-9 s the error left is ~1e-18 s. (Next to the
+    // break point, where convergence is linear, the root is only defined to ~1e-8 anyway.)
+    if (step <= 1e-9 * s) break;
   }
   return s;
 }
@@ -31,16 +33,13 @@ double contact_radius_ratio(double overlap_ratio_value) {
   return s * s;
 }
 
-double contact_radius_ratio(double overlap_ratio_value, double guess) {
+double contact_radius_root(double overlap_ratio_value, double guess_root) {
   const double c = std::max(overlap_ratio_value, -1.0) / cbrt6;
-  double s = std::sqrt(guess);
-  if (!(s > 1.05 * s_break)) return contact_radius_ratio(overlap_ratio_value);  // f' too small
+  double s = guess_root;
+  if (!(s > 1.05 * s_break)) return std::sqrt(contact_radius_ratio(overlap_ratio_value));
   const double fs = s * s * s * s - (2.0 / 3.0) * s - 0.5 * c;
-  if (fs < 0.0) {  // left of the root: one Newton step lands right of it (convexity)
-    s -= fs / (4.0 * s * s * s - 2.0 / 3.0);
-  }
-  s = newton_from_right(s, c);
-  return s * s;
+  if (fs < 0.0) s -= fs / (4.0 * s * s * s - 2.0 / 3.0);  // left of the root: overshoot right
+  return newton_from_right(s, c);
 }
 
 }  // namespace clog::contact

@@ -145,7 +145,8 @@ TEST_CASE("a time step too large for the contacts is reported, or refused on req
 TEST_CASE("the warm-started inversion gives the cold-start root from any guess") {
   for (double d = -1.0; d < 100; d += 0.01)
     for (double guess : {0.31, 0.5, 0.763, 1.0, 2.0, 10.0}) {
-      const double cold = contact_radius_ratio(d), warm = contact_radius_ratio(d, guess);
+      const double cold = contact_radius_ratio(d);
+      const double warm = std::pow(contact_radius_root(d, std::sqrt(guess)), 2);
       REQUIRE(overlap_ratio(warm) == Approx(d).margin(1e-13 * std::max(1.0, std::abs(d))));
       REQUIRE(warm == Approx(cold).epsilon(d > -0.999 ? 1e-13 : 1e-7));
     }

@@ -26,7 +26,7 @@ struct ContactState {
   Vec3 sliding = Vec3::Zero();  ///< ξ_S, sliding spring displacement in the tangent plane, m
   Vec3 rolling = Vec3::Zero();  ///< ξ_R, rolling displacement in the tangent plane, m
   double twisting = 0.0;        ///< φ_T, twist angle of the spring, rad
-  double contact_radius_ratio = 0.0;  ///< â of the last evaluation (0: new contact), warm start
+  double contact_radius_root = 0.0;  ///< s = â^{1/2} of the last evaluation (0: new contact)
 };
 
 /// Constants of one pair of bodies, computed once from PairProperties (per pair of radii).
@@ -36,6 +36,7 @@ struct ContactConstants {
   double a0;                  ///< a_0, m (JKR only)
   double critical_overlap;    ///< δ_C, m (0 without adhesion)
   double alpha;               ///< α(e)
+  double damping_scale;       ///< α √(2 m* (4/3) E* a_0): η_N = damping_scale · â^{1/2} (JKR)
   double friction;            ///< τ_f
   double rolling_limit;       ///< θ_crit R, m: largest rolling displacement
 };

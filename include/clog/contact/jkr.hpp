@@ -57,11 +57,11 @@ inline double overlap_ratio(double a_hat) {
 /// (typically 4–6). Inputs below −1 are clamped to −1.
 double contact_radius_ratio(double overlap_ratio);
 
-/// The same root, starting Newton from `guess` (the contact's â of the previous step): one or two
-/// iterations instead of five. A guess left of the root overshoots to its right (f is convex)
-/// and then converges monotonically; a guess near the break point, where f' → 0, falls back to
-/// the cold start. Same result as contact_radius_ratio(overlap_ratio) to round-off.
-double contact_radius_ratio(double overlap_ratio, double guess);
+/// The same root as s = â^{1/2}, starting Newton from `guess_root` (the contact's s of the
+/// previous step): one or two iterations instead of five. A guess left of the root overshoots to
+/// its right (f is convex) and then converges monotonically; a guess near the break point, where
+/// f' → 0, falls back to the cold start. Same root as contact_radius_ratio to round-off.
+double contact_radius_root(double overlap_ratio, double guess_root);
 
 /// F_ne/F_C = 4(â³ − â^{3/2}) (Marshall 2009 Eq. 11; the paper's Eq. 6 with the opposite sign
 /// convention: here positive means repulsion).
