@@ -143,9 +143,11 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
       for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
         const std::uint32_t j = neighbors[k];
         const Vec3 d = context.domain.displacement(x[i], x[j]);
+        const double touch = r[i] + r[j];
+        // The common case: apart and not attached; decided without a square root.
+        if (!active_[k] && d.squaredNorm() > touch * touch) continue;
         const double distance = d.norm();
-        const double overlap = r[i] + r[j] - distance;
-        if (overlap < 0.0 && !active_[k]) continue;  // the common case: apart, never touched
+        const double overlap = touch - distance;
         if (r[i] != cached_ri || r[j] != cached_rj || m[i] != cached_mi || m[j] != cached_mj) {
           c = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), laws);
           cached_ri = r[i], cached_rj = r[j], cached_mi = m[i], cached_mj = m[j];

@@ -29,8 +29,11 @@ class Domain {
 
   /// The displacement d reduced to its nearest periodic image (|d_a| <= L_a/2 on periodic axes).
   Vec3 minimum_image(Vec3 d) const {
+    // Most displacements need no image: test first, round only when needed (nearbyint is a
+    // library call on baseline x86-64).
     for (int a = 0; a < 3; ++a)
-      if (periodic_[a]) d[a] -= length_[a] * std::nearbyint(d[a] * inv_length_[a]);
+      if (periodic_[a] && std::abs(d[a]) > 0.5 * length_[a])
+        d[a] -= length_[a] * std::nearbyint(d[a] * inv_length_[a]);
     return d;
   }
   /// Minimum-image displacement from b to a.
