@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 #include <clog/contact.hpp>
 
-#include "linear_repulsion.hpp"
+#include "test_effects.hpp"
 
 using namespace clog;
 using namespace clog::contact;

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <clog/core.hpp>
 
-#include "linear_repulsion.hpp"
+#include "test_effects.hpp"
 
 using namespace clog;
 using Catch::Contains;

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 #include <clog/io.hpp>
 
-#include "linear_repulsion.hpp"
+#include "test_effects.hpp"
 
 using namespace clog;
 namespace fs = std::filesystem;

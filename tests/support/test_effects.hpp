@@ -1,5 +1,6 @@
 #pragma once
-// Test helpers: small effects with closed-form behaviour, used to exercise the engine.
+// Test helpers: small effects with closed-form behaviour (repulsion, trap, constant force and
+// torque), used to exercise the engine.
 
 #include <clog/core.hpp>
 
