@@ -9,13 +9,12 @@
 ///   * N spheres of radius r = 1 um, density 2500 kg/m^3, the paper's Table I material
 ///     (clog::contact::Material defaults: E = 2e8 Pa, nu = 0.33, e = 0.7, friction 0.3,
 ///     gamma = 10 mJ/m^2, rolling angle 0.01 rad), all contact laws (ContactLaws defaults);
-///   * a simple-cubic lattice of nx x ny x nz sites (25 x 20 x 20 for N = 1e4, 50 x 50 x 40 for
-///     1e5), compressed to volume fraction phi = 0.55: lattice spacing s = 2r (pi / (6 phi))^{1/3},
-///     so every sphere overlaps its 6 lattice neighbours by 2r - s (1.6 % of the diameter, about
-///     7 times the JKR equilibrium overlap: a cake under load, coordination number 6, close to
-///     the isostatic coordination of random close packing); each site jittered by a uniform
-///     +-0.002 r per component (fixed seed) so that the forces do not cancel exactly; all at rest;
-///   * fully periodic box nx s x ny s x nz s;
+///   * a random dense packing (benchmarks/random_packing.hpp): N centres at random, radii uniform
+///     in r (1 +- 0.05), a periodic cube for volume fraction phi = 0.66, relaxed by 400 sweeps
+///     of overlap removal: a jammed random cake under load, about 2.5 contacts per particle
+///     (coordination ~5) with a mean overlap of ~2 % of the diameter (the JKR equilibrium
+///     overlap is ~0.2 %); fixed seed; all at rest;
+///   * fully periodic cube;
 ///   * time step = ContactEffect::collision_time(r, rho) / 20 with max_impact_speed = 0.1 m/s
 ///     (the limit is the time to cross the adhesive neck's range delta_C at that speed);
 ///   * neighbour skin 0.2 r (libclog's default), re-sort every 10 builds (the default).
@@ -35,8 +34,6 @@
 /// --wait-idle S: before each configuration, wait (at most S seconds) until the machine's CPUs
 /// have been < 10 % busy for 2 s in a row.
 
-#include <sys/utsname.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -46,12 +43,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <sstream>
 #include <string>
-#include <thread>
-#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -61,9 +57,8 @@
 #include "clog/core/rng.hpp"
 #include "clog/core/simulation.hpp"
 
-#ifndef CLOG_SOURCE_DIR
-#define CLOG_SOURCE_DIR "."
-#endif
+#include "bench_common.hpp"
+#include "random_packing.hpp"
 
 namespace {
 
@@ -72,8 +67,9 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double radius = 1e-6;       // m
 constexpr double density = 2500.0;    // kg/m^3
-constexpr double phi = 0.55;          // volume fraction of the compressed lattice
-constexpr double jitter = 0.002;      // half-width of the uniform jitter, in radii
+constexpr double phi = 0.66;          // volume fraction of the random packing (jammed: > 0.64)
+constexpr double polydispersity = 0.05;  // radii uniform in r (1 +- 0.05)
+constexpr int packing_sweeps = 400;   // overlap-removal sweeps of the packing
 constexpr double max_impact_speed = 0.1;  // m/s
 constexpr double safety_factor = 20.0;
 constexpr double skin = 0.2 * radius;
@@ -90,13 +86,6 @@ struct Options {
   bool data_only = false;
 };
 
-[[noreturn]] void usage(const char* argv0, int rc) {
-  std::cerr << "usage: " << argv0
-            << " [--n 10000,100000] [--out DIR] [--threads 1,2] [--steps S] [--warmup W]"
-               " [--wait-idle S] [--write-data FILE] [--data-only]\n";
-  std::exit(rc);
-}
-
 std::vector<long> parse_list(const std::string& s) {
   std::vector<long> v;
   std::stringstream ss(s);
@@ -106,12 +95,10 @@ std::vector<long> parse_list(const std::string& s) {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) usage(argv[0], 2);
-      return argv[++k];
-    };
+  constexpr const char* synopsis =
+      " [--n 10000,100000] [--out DIR] [--threads 1,2] [--steps S] [--warmup W]"
+      " [--wait-idle S] [--write-data FILE] [--data-only]";
+  clog::bench::parse_options(argc, argv, synopsis, [&](const std::string& a, const auto& value) {
     if (a == "--n") {
       o.sizes.clear();
       for (long n : parse_list(value())) o.sizes.push_back(static_cast<std::size_t>(n));
@@ -124,97 +111,22 @@ Options parse(int argc, char** argv) {
     else if (a == "--threads") {
       o.threads.clear();
       for (long t : parse_list(value())) o.threads.push_back(static_cast<int>(t));
-    } else if (a == "-h" || a == "--help") usage(argv[0], 0);
-    else usage(argv[0], 2);
-  }
+    } else return false;
+    return true;
+  });
   return o;
 }
 
-std::string run_command(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    if (pclose(p) != 0) out.clear();
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
-
-std::string machine_description() {
-  std::string host = "unknown";
-  utsname u{};
-  if (uname(&u) == 0) host = u.nodename;
-  std::string cpu = "unknown CPU";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(' ', colon + 1));
-      break;
-    }
-  return host + " " + cpu + " (" + std::to_string(omp_get_num_procs()) + " cores)";
-}
-
-std::string commit() {
-  const std::string dir = CLOG_SOURCE_DIR;
-  std::string c = run_command("git -C '" + dir + "' rev-parse --short HEAD 2>/dev/null");
-  if (c.empty()) return "unknown";
-  if (!run_command("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null")
-           .empty())
-    c += "+dirty";
-  return c;
-}
-
-/// Busy and total jiffies of all CPUs so far (/proc/stat), or {0, 0} if unreadable.
-std::pair<long long, long long> cpu_jiffies() {
-  std::ifstream stat("/proc/stat");
-  std::string cpu;
-  long long user = 0, nice = 0, sys = 0, idle = 0, iowait = 0, irq = 0, softirq = 0;
-  if (!(stat >> cpu >> user >> nice >> sys >> idle >> iowait >> irq >> softirq)) return {0, 0};
-  const long long busy = user + nice + sys + irq + softirq;
-  return {busy, busy + idle + iowait};
-}
-
-/// Waits until the CPUs have been < 10 % busy for 2 consecutive seconds, at most max_s seconds;
-/// returns false on time-out (the measurement then goes ahead on a busy machine).
-bool wait_idle(int max_s) {
-  int quiet = 0;
-  for (int s = 0; s < max_s; ++s) {
-    const auto a = cpu_jiffies();
-    std::this_thread::sleep_for(std::chrono::seconds(1));
-    const auto b = cpu_jiffies();
-    const long long total = b.second - a.second;
-    if (total <= 0) return true;  // no /proc/stat: nothing to wait for
-    quiet = 10 * (b.first - a.first) < total ? quiet + 1 : 0;
-    if (quiet >= 2) return true;
-  }
-  return false;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 /// Lattice dimensions for N sites: nx x ny x nz = N with the sides as equal as possible.
-std::array<std::size_t, 3> lattice_shape(std::size_t n) {
-  std::array<std::size_t, 3> best = {n, 1, 1};
-  double best_score = 1e300;
-  for (std::size_t a = 1; a * a * a <= n; ++a) {
-    if (n % a) continue;
-    for (std::size_t b = a; a * b * b <= n; ++b) {
-      if ((n / a) % b) continue;
-      const std::size_t c = n / a / b;
-      const double score = double(c) / double(a);  // aspect ratio (c >= b >= a)
-      if (score < best_score) best_score = score, best = {c, b, a};
-    }
-  }
-  return best;
+/// The random packing for N spheres, made once per N and reused by every run.
+const clog::bench::Packing& packing(std::size_t n) {
+  static std::map<std::size_t, clog::bench::Packing> made;
+  auto it = made.find(n);
+  if (it == made.end())
+    it = made.emplace(n, clog::bench::random_dense_packing(n, radius, polydispersity, phi,
+                                                           20240601u + n, packing_sweeps)).first;
+  return it->second;
 }
-
-double lattice_spacing() { return 2.0 * radius * std::cbrt(std::numbers::pi / (6.0 * phi)); }
 
 clog::contact::ContactParams contact_params() {
   clog::contact::ContactParams p;  // Table I material for particles and walls, all laws
@@ -225,31 +137,22 @@ clog::contact::ContactParams contact_params() {
 
 double time_step() {
   const clog::contact::ContactEffect probe(contact_params());
-  return probe.collision_time(radius, density) / safety_factor;
+  // The smallest sphere of the packing has the shortest collision time.
+  return probe.collision_time(radius * (1.0 - polydispersity), density) / safety_factor;
 }
 
 clog::Domain make_domain(std::size_t n) {
-  const auto shape = lattice_shape(n);
-  const double s = lattice_spacing();
-  return clog::Domain(Vec3::Zero(), Vec3(double(shape[0]) * s, double(shape[1]) * s, double(shape[2]) * s),
-                      {true, true, true});
+  return clog::Domain(Vec3::Zero(), Vec3::Constant(packing(n).box), {true, true, true});
 }
 
-/// The cake: a fresh Simulation with the jittered, compressed lattice and the contact effect.
+/// The cake: a fresh Simulation with the random packing, at rest, and the contact effect.
 std::unique_ptr<clog::Simulation> make_cake(std::size_t n, clog::contact::ContactEffect** effect) {
-  const auto shape = lattice_shape(n);
-  const double s = lattice_spacing();
+  const auto& pack = packing(n);
   auto sim = std::make_unique<clog::Simulation>(
       make_domain(n), clog::SimulationParams{.time_step = time_step(), .neighbor_skin = skin,
                                              .sort_every_builds = 10});
-  clog::Rng rng(20240601u + n);
-  for (std::size_t k = 0; k < shape[2]; ++k)
-    for (std::size_t j = 0; j < shape[1]; ++j)
-      for (std::size_t i = 0; i < shape[0]; ++i) {
-        Vec3 x((double(i) + 0.5) * s, (double(j) + 0.5) * s, (double(k) + 0.5) * s);
-        for (int a = 0; a < 3; ++a) x[a] += rng.uniform(-jitter, jitter) * radius;
-        sim->add_particle({.position = x, .radius = radius, .density = density});
-      }
+  for (std::size_t i = 0; i < n; ++i)
+    sim->add_particle({.position = pack.position[i], .radius = pack.radius[i], .density = density});
   auto& e = sim->add_effect<clog::contact::ContactEffect>(contact_params());
   if (effect) *effect = &e;
   return sim;
@@ -324,23 +227,11 @@ int main(int argc, char** argv) {
     if (opt.data_only) return 0;
   }
 
-  std::filesystem::create_directories(opt.out);
   const auto csv_path = std::filesystem::path(opt.out) / "contact_cake.csv";
-  std::ofstream csv(csv_path);
-  if (!csv) {
-    std::cerr << "cannot write " << csv_path << "\n";
-    return 1;
-  }
-  std::string thread_list;
-  for (int t : opt.threads) {
-    if (!thread_list.empty()) thread_list += ';';
-    thread_list += std::to_string(t);
-  }
-  std::string load = "unknown";
-  if (std::ifstream la("/proc/loadavg"); la) la >> load;
+  std::ofstream csv = clog::bench::open_csv(csv_path);
+  if (!csv) return 1;
   const double dt = time_step();
-  csv << "# machine=" << machine_description() << ", threads=" << thread_list
-      << ", commit=" << commit() << ", load=" << load << ", dt=" << dt << "\n";
+  csv << clog::bench::csv_header(clog::bench::join_threads(opt.threads)) << ", dt=" << dt << "\n";
   csv << "code,n,phi,threads,steps,seconds,particle_steps_per_s,contacts_per_particle,"
          "coordination,neighbor_builds,contact_share,kinetic_energy\n";
 
@@ -352,9 +243,7 @@ int main(int argc, char** argv) {
     const long steps = opt.steps > 0 ? opt.steps : std::max(100L, long(2e6 / double(n)) * 2);
     const long warmup = opt.warmup > 0 ? opt.warmup : std::max(10L, steps / 5);
     for (const int nthreads : opt.threads) {
-      if (opt.wait_idle > 0 && !wait_idle(opt.wait_idle))
-        std::fprintf(stderr, "warning: machine still busy after %d s, measuring anyway\n",
-                     opt.wait_idle);
+      clog::bench::wait_idle_or_warn(opt.wait_idle);
       omp_set_num_threads(nthreads);
       clog::contact::ContactEffect* effect = nullptr;
       auto sim = make_cake(n, &effect);
@@ -372,7 +261,7 @@ int main(int argc, char** argv) {
         seconds += t;
         rates.push_back(double(n) * double(m) / t);
       }
-      const double rate = median(rates);
+      const double rate = clog::bench::median(rates);
       const double contacts = double(effect->pair_contacts()) / double(n);
       const auto builds = sim->neighbors()->build_count() - builds0;
       const double share = (timer_seconds(sim->timers(), "contact") - contact0) /

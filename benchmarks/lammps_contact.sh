@@ -42,12 +42,12 @@
 # for 2 s in a row. Threads: the Debian LAMMPS has no OPENMP package; then "threads" are MPI
 # ranks (mpirun -np), domain decomposition with ghost atoms.
 set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
+source "$(dirname "$0")/common.sh"
 
-here="$(cd "$(dirname "$0")" && pwd)"
-src="$(cd "$here/.." && pwd)"
-bench="$src/build/bin/clog_bench_contact"
+bench="$src_dir/build/bin/clog_bench_contact"
 sizes="10000 100000"
-out="$here/results"
+out="$bench_dir/results"
 lmp=${LMP:-lmp}
 threads="1 2"
 wait_max=0
@@ -59,56 +59,18 @@ while (($#)); do
     --lmp) lmp=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --wait-idle) wait_max=$2; shift 2 ;;
-    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
-    *) echo "lammps_contact.sh: unknown argument $1" >&2; exit 2 ;;
+    -h|--help) print_help ;;
+    *) unknown_argument "$1" ;;
   esac
 done
 
-if ! command -v "$lmp" >/dev/null; then
-  echo "lammps_contact.sh: '$lmp' not found (bash scripts/setup.sh --peers installs LAMMPS)" >&2
-  exit 1
-fi
+probe_lammps
 if [[ ! -x $bench ]]; then
   echo "lammps_contact.sh: $bench not built (cmake --build build --target clog_bench_contact)" >&2
   exit 1
 fi
 mkdir -p "$out/lammps"
 csv="$out/lammps_contact.csv"
-
-help=$("$lmp" -h)
-version=$(sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - //p' <<<"$help" | head -1)
-has_omp=0
-sed -n '/^Installed packages/,/^List of individual/p' <<<"$help" | grep -qw OPENMP && has_omp=1
-mpi_flags=()
-if command -v mpirun >/dev/null; then
-  mpirun --version 2>&1 | grep -q "Open MPI" && mpi_flags=(--bind-to core)
-  [[ $(id -u) == 0 ]] && mpirun --version 2>&1 | grep -q "Open MPI" && mpi_flags+=(--allow-run-as-root)
-fi
-
-# Waits until the CPUs have been < 10 % busy for 2 consecutive seconds, at most $1 seconds.
-wait_idle() {
-  local max=$1 quiet=0 s a b
-  for ((s = 0; s < max; s++)); do
-    read -r _ a1 a2 a3 a4 a5 a6 a7 _ </proc/stat
-    sleep 1
-    read -r _ b1 b2 b3 b4 b5 b6 b7 _ </proc/stat
-    a=$(((b1 + b2 + b3 + b6 + b7) - (a1 + a2 + a3 + a6 + a7)))         # busy
-    b=$((a + (b4 + b5) - (a4 + a5)))                                  # total
-    if ((b > 0 && 10 * a < b)); then ((++quiet >= 2)) && return 0; else quiet=0; fi
-  done
-  echo "lammps_contact.sh: machine still busy after ${max}s, measuring anyway" >&2
-}
-
-# Launcher for t threads: OpenMP styles if the package is there, else MPI ranks, else skip.
-launcher() {
-  local t=$1
-  if ((t == 1)); then echo "$lmp"
-  elif ((has_omp)); then echo "$lmp -sf omp -pk omp $t"
-  elif command -v mpirun >/dev/null; then echo "mpirun ${mpi_flags[*]} -np $t $lmp"
-  else return 1
-  fi
-}
-parallel_mode=$( ((has_omp)) && echo "OpenMP threads" || echo "MPI ranks (no OPENMP package)")
 
 # Material (Table I, clog::contact::Material defaults) and the mapped coefficients.
 E=2e8 nu=0.33 e=0.7 mu=0.3 gamma=10e-3 theta=0.01
@@ -122,13 +84,8 @@ k_roll=$(awk -v g="$gamma" 'BEGIN { printf "%.6g", 12 * atan2(0, -1) * g }')
 mu_roll=$(awk -v t="$theta" 'BEGIN { printf "%.6g", 2 * t }')
 pair_coeff="pair_coeff * * jkr $E $e_tsuji $nu $gamma damping tsuji tangential mindlin NULL 1.0 $mu rolling sds $k_roll 0.0 $mu_roll twisting marshall"
 
-host=$(uname -n)
-cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
-cores=$(nproc)
-commit=$(git -C "$src" rev-parse --short HEAD 2>/dev/null || echo unknown)
-[[ $commit != unknown && -n $(git -C "$src" status --porcelain --untracked-files=no 2>/dev/null) ]] && commit+="+dirty"
 {
-  echo "# machine=$host $cpu ($cores cores), threads=${threads// /;} as $parallel_mode, commit=$commit, lammps=$version, load=$(cut -d' ' -f1 /proc/loadavg), $pair_coeff"
+  echo "# machine=$(machine_description), threads=${threads// /;} as $parallel_mode, commit=$(commit_id), lammps=$lammps_version, load=$(load_average), $pair_coeff"
   echo "code,n,phi,threads,steps,seconds,particle_steps_per_s,contacts_per_particle,coordination,neighbor_builds,contact_share,kinetic_energy"
 } >"$csv"
 
@@ -144,10 +101,7 @@ for n in $sizes; do
   warmup=$(awk -v s="$steps" 'BEGIN { w = int(s / 5); print (w > 10 ? w : 10) }')
   chunk=$((steps / 5))
   for t in $threads; do
-    if ! cmd=$(launcher "$t"); then
-      echo "lammps_contact.sh: no OpenMP package and no mpirun: skipping $t threads" >&2
-      continue
-    fi
+    if ! cmd=$(launcher "$t"); then continue; fi
     tag="n${n}_t$t"
     input="$out/lammps/in.contact_$tag"
     {

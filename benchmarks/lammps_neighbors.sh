@@ -26,9 +26,11 @@
 # Threads: the Debian LAMMPS has no OPENMP package; then "threads" are MPI ranks (mpirun -np),
 # with the ghost-atom overhead of domain decomposition included in Neigh.
 set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
+source "$(dirname "$0")/common.sh"
 
 max_n=1000000
-out="$(cd "$(dirname "$0")" && pwd)/results"
+out="$bench_dir/results"
 lmp=${LMP:-lmp}
 threads="1 2"
 repeat=3
@@ -41,66 +43,22 @@ while (($#)); do
     --threads) threads=$2; shift 2 ;;
     --repeat) repeat=$2; shift 2 ;;
     --wait-idle) wait_max=$2; shift 2 ;;
-    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
-    *) echo "lammps_neighbors.sh: unknown argument $1" >&2; exit 2 ;;
+    -h|--help) print_help ;;
+    *) unknown_argument "$1" ;;
   esac
 done
 
-if ! command -v "$lmp" >/dev/null; then
-  echo "lammps_neighbors.sh: '$lmp' not found (bash scripts/setup.sh --peers installs LAMMPS)" >&2
-  exit 1
-fi
+probe_lammps
 mkdir -p "$out/lammps"
 csv="$out/lammps_neighbors.csv"
-src="$(cd "$(dirname "$0")/.." && pwd)"
-
-help=$("$lmp" -h)
-version=$(sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - //p' <<<"$help" | head -1)
-has_omp=0
-sed -n '/^Installed packages/,/^List of individual/p' <<<"$help" | grep -qw OPENMP && has_omp=1
-mpi_flags=()
-if command -v mpirun >/dev/null; then
-  mpirun --version 2>&1 | grep -q "Open MPI" && mpi_flags=(--bind-to core)
-  [[ $(id -u) == 0 ]] && mpirun --version 2>&1 | grep -q "Open MPI" && mpi_flags+=(--allow-run-as-root)
-fi
-
-# Waits until the CPUs have been < 10 % busy for 2 consecutive seconds, at most $1 seconds.
-wait_idle() {
-  local max=$1 quiet=0 s a b
-  for ((s = 0; s < max; s++)); do
-    read -r _ a1 a2 a3 a4 a5 a6 a7 _ </proc/stat
-    sleep 1
-    read -r _ b1 b2 b3 b4 b5 b6 b7 _ </proc/stat
-    a=$(((b1 + b2 + b3 + b6 + b7) - (a1 + a2 + a3 + a6 + a7)))         # busy
-    b=$((a + (b4 + b5) - (a4 + a5)))                                  # total
-    if ((b > 0 && 10 * a < b)); then ((++quiet >= 2)) && return 0; else quiet=0; fi
-  done
-  echo "lammps_neighbors.sh: machine still busy after ${max}s, measuring anyway" >&2
-}
 
 # Median of its arguments (numbers).
 median() {
   printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'
 }
 
-# Launcher for t threads: OpenMP styles if the package is there, else MPI ranks, else skip.
-launcher() {
-  local t=$1
-  if ((t == 1)); then echo "$lmp"
-  elif ((has_omp)); then echo "$lmp -sf omp -pk omp $t"
-  elif command -v mpirun >/dev/null; then echo "mpirun ${mpi_flags[*]} -np $t $lmp"
-  else return 1
-  fi
-}
-parallel_mode=$( ((has_omp)) && echo "OpenMP threads" || echo "MPI ranks (no OPENMP package)")
-
-host=$(uname -n)
-cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
-cores=$(nproc)
-commit=$(git -C "$src" rev-parse --short HEAD 2>/dev/null || echo unknown)
-[[ $commit != unknown && -n $(git -C "$src" status --porcelain --untracked-files=no 2>/dev/null) ]] && commit+="+dirty"
 {
-  echo "# machine=$host $cpu ($cores cores), threads=${threads// /;} as $parallel_mode, commit=$commit, lammps=$version, load=$(cut -d' ' -f1 /proc/loadavg)"
+  echo "# machine=$(machine_description), threads=${threads// /;} as $parallel_mode, commit=$(commit_id), lammps=$lammps_version, load=$(load_average)"
   echo "code,n,phi,threads,sorted,build_s,traversal_s,pairs_per_particle"
 } >"$csv"
 
@@ -112,10 +70,7 @@ for n in 10000 100000 1000000; do
     side=$(awk -v n="$n" -v phi="$phi" 'BEGIN { printf "%.10g", (n * 4.0 / 3.0 * atan2(0, -1) * 1.01 / phi) ^ (1.0 / 3.0) }')
     for sorted in 0 1; do
       for t in $threads; do
-        if ! cmd=$(launcher "$t"); then
-          echo "lammps_neighbors.sh: no OpenMP package and no mpirun: skipping $t threads" >&2
-          continue
-        fi
+        if ! cmd=$(launcher "$t"); then continue; fi
         tag="n${n}_phi${phi}_t${t}_s${sorted}"
         input="$out/lammps/in.$tag"
         {

@@ -29,8 +29,6 @@
 /// wait (at most S seconds) until the machine's CPUs have been < 10 % busy for 2 s in a row, so
 /// that other jobs on a shared machine do not distort the figures.
 
-#include <sys/utsname.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -42,8 +40,6 @@
 #include <numbers>
 #include <sstream>
 #include <string>
-#include <thread>
-#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -53,9 +49,7 @@
 #include "clog/core/particle_store.hpp"
 #include "clog/core/rng.hpp"
 
-#ifndef CLOG_SOURCE_DIR
-#define CLOG_SOURCE_DIR "."
-#endif
+#include "bench_common.hpp"
 
 namespace {
 
@@ -76,21 +70,12 @@ struct Options {
   int wait_idle = 0;  // s; before each configuration, wait up to this long for an idle machine
 };
 
-[[noreturn]] void usage(const char* argv0, int rc) {
-  std::cerr << "usage: " << argv0
-            << " [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]"
-               " [--wait-idle S]\n";
-  std::exit(rc);
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) usage(argv[0], 2);
-      return argv[++k];
-    };
+  constexpr const char* synopsis =
+      " [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]"
+      " [--wait-idle S]";
+  clog::bench::parse_options(argc, argv, synopsis, [&](const std::string& a, const auto& value) {
     if (a == "--max-n") o.max_n = static_cast<std::size_t>(std::stod(value()));
     else if (a == "--min-n") o.min_n = static_cast<std::size_t>(std::stod(value()));
     else if (a == "--out") o.out = value();
@@ -100,78 +85,10 @@ Options parse(int argc, char** argv) {
       o.threads.clear();
       std::stringstream ss(value());
       for (std::string t; std::getline(ss, t, ',');) o.threads.push_back(std::stoi(t));
-    } else if (a == "-h" || a == "--help") usage(argv[0], 0);
-    else usage(argv[0], 2);
-  }
+    } else return false;
+    return true;
+  });
   return o;
-}
-
-std::string run_command(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    if (pclose(p) != 0) out.clear();
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
-
-std::string machine_description() {
-  std::string host = "unknown";
-  utsname u{};
-  if (uname(&u) == 0) host = u.nodename;
-  std::string cpu = "unknown CPU";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(' ', colon + 1));
-      break;
-    }
-  return host + " " + cpu + " (" + std::to_string(omp_get_num_procs()) + " cores)";
-}
-
-std::string commit() {
-  const std::string dir = CLOG_SOURCE_DIR;
-  std::string c = run_command("git -C '" + dir + "' rev-parse --short HEAD 2>/dev/null");
-  if (c.empty()) return "unknown";
-  if (!run_command("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null")
-           .empty())
-    c += "+dirty";
-  return c;
-}
-
-/// Busy and total jiffies of all CPUs so far (/proc/stat), or {0, 0} if unreadable.
-std::pair<long long, long long> cpu_jiffies() {
-  std::ifstream stat("/proc/stat");
-  std::string cpu;
-  long long user = 0, nice = 0, sys = 0, idle = 0, iowait = 0, irq = 0, softirq = 0;
-  if (!(stat >> cpu >> user >> nice >> sys >> idle >> iowait >> irq >> softirq)) return {0, 0};
-  const long long busy = user + nice + sys + irq + softirq;
-  return {busy, busy + idle + iowait};
-}
-
-/// Waits until the CPUs have been < 10 % busy for 2 consecutive seconds, at most max_s seconds;
-/// returns false on time-out (the measurement then goes ahead on a busy machine).
-bool wait_idle(int max_s) {
-  int quiet = 0;
-  for (int s = 0; s < max_s; ++s) {
-    const auto a = cpu_jiffies();
-    std::this_thread::sleep_for(std::chrono::seconds(1));
-    const auto b = cpu_jiffies();
-    const long long total = b.second - a.second;
-    if (total <= 0) return true;  // no /proc/stat: nothing to wait for
-    quiet = 10 * (b.first - a.first) < total ? quiet + 1 : 0;
-    if (quiet >= 2) return true;
-  }
-  return false;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 template <class F>
@@ -183,7 +100,7 @@ double median_time(int reps, F&& f) {
     f();
     t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
   }
-  return median(t);
+  return clog::bench::median(t);
 }
 
 double box_side(std::size_t n, double phi) {
@@ -267,22 +184,10 @@ struct Traversal {
 
 int main(int argc, char** argv) {
   const Options opt = parse(argc, argv);
-  std::filesystem::create_directories(opt.out);
   const auto csv_path = std::filesystem::path(opt.out) / "neighbor_build.csv";
-  std::ofstream csv(csv_path);
-  if (!csv) {
-    std::cerr << "cannot write " << csv_path << "\n";
-    return 1;
-  }
-  std::string thread_list;
-  for (int t : opt.threads) {
-    if (!thread_list.empty()) thread_list += ';';
-    thread_list += std::to_string(t);
-  }
-  std::string load = "unknown";
-  if (std::ifstream la("/proc/loadavg"); la) la >> load;
-  csv << "# machine=" << machine_description() << ", threads=" << thread_list
-      << ", commit=" << commit() << ", load=" << load << "\n";
+  std::ofstream csv = clog::bench::open_csv(csv_path);
+  if (!csv) return 1;
+  csv << clog::bench::csv_header(clog::bench::join_threads(opt.threads)) << "\n";
   csv << "code,n,phi,threads,sorted,build_s,traversal_s,pairs_per_particle\n";
 
   std::printf("%8s %5s %3s %6s %10s %9s %10s %9s %8s\n", "n", "phi", "thr", "sorted", "build_ms",
@@ -310,9 +215,7 @@ int main(int argc, char** argv) {
       for (int is_sorted = 0; is_sorted <= 1; ++is_sorted) {
         clog::ParticleStore& store = is_sorted ? sorted : unsorted;
         for (const int nthreads : opt.threads) {
-          if (opt.wait_idle > 0 && !wait_idle(opt.wait_idle))
-            std::fprintf(stderr, "warning: machine still busy after %d s, measuring anyway\n",
-                         opt.wait_idle);
+          clog::bench::wait_idle_or_warn(opt.wait_idle);
           omp_set_num_threads(nthreads);
           clog::NeighborList list(skin);
           const double build_s = median_time(reps, [&] { list.build(store, domain); });

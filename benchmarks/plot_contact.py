@@ -39,6 +39,25 @@ def short(header):
     return header.split(", pair_coeff")[0]
 
 
+def log_axes(ax, xlabel, ylabel, title):
+    """Logarithmic x axis, labels, title, grid and legend of one accuracy panel."""
+    ax.set_xscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+
+
+def save(fig, note, fontsize, path):
+    """Writes the figure to path (PNG, 120 dpi) with the machine/commit note at the bottom."""
+    fig.text(0.5, 0.005, note, ha="center", fontsize=fontsize, wrap=True)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
 def plot_cake(out):
     clog_rows, clog_header = read(os.path.join(out, "contact_cake.csv"))
     lmp_rows, lmp_header = read(os.path.join(out, "lammps_contact.csv"))
@@ -81,12 +100,7 @@ def plot_cake(out):
     ax.set_title("Dense adhesive cake (JKR + damping + sliding/twisting/rolling), "
                  "ratio = libclog / LAMMPS", fontsize=10)
     note = "  |  ".join(short(h) for h in (clog_header, lmp_header) if h)
-    fig.text(0.5, 0.005, note, ha="center", fontsize=5.5, wrap=True)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    path = os.path.join(out, "contact_cake.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    print(f"wrote {path}")
+    save(fig, note, 5.5, os.path.join(out, "contact_cake.png"))
 
 
 def plot_accuracy(out):
@@ -120,25 +134,12 @@ def plot_accuracy(out):
             color = "0.4"
         bx.plot([float(r["safety_factor"]) for r in sel], [float(r["e_eff"]) for r in sel],
                 marker="o", color=color, label=label)
-    ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("wall time of one impact, s")
-    ax.set_ylabel("|e_eff - e_eff(safety factor 4000)|")
-    ax.set_title("Price of accuracy (labels: safety factor = t_c / dt)", fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    bx.set_xscale("log")
-    bx.set_xlabel("safety factor (t_c / dt)")
-    bx.set_ylabel("effective restitution e_eff")
-    bx.set_title("Convergence of e_eff (target e = 0.7 without adhesion)", fontsize=10)
-    bx.grid(True, which="both", alpha=0.3)
-    bx.legend(fontsize=8)
-    fig.text(0.5, 0.005, header, ha="center", fontsize=6, wrap=True)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    path = os.path.join(out, "restitution_accuracy.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    print(f"wrote {path}")
+    log_axes(ax, "wall time of one impact, s", "|e_eff - e_eff(safety factor 4000)|",
+             "Price of accuracy (labels: safety factor = t_c / dt)")
+    log_axes(bx, "safety factor (t_c / dt)", "effective restitution e_eff",
+             "Convergence of e_eff (target e = 0.7 without adhesion)")
+    save(fig, header, 6, os.path.join(out, "restitution_accuracy.png"))
 
 
 def main():

@@ -81,6 +81,8 @@ void ContactEffect::remap_history(const ParticleStore& particles, const Neighbor
   slot_ids_.resize(pairs);
   pair_state_.assign(pairs, ContactState{});
   active_.assign(pairs, 0);
+  pair_constants_.resize(pairs);
+  constants_ready_.assign(pairs, 0);
   for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const std::uint64_t a = id[i], b = id[neighbors[k]];
@@ -134,9 +136,6 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
       force = thread_force_[t].data();
       torque = thread_torque_[t].data();
     }
-    // One-entry cache of the pair constants: a monodisperse scene computes them once.
-    double cached_ri = -1, cached_rj = -1, cached_mi = -1, cached_mj = -1;
-    ContactConstants c{};
     std::size_t contacts = 0;
     // Contiguous chunks: the force arrays of neighbouring threads overlap little.
     for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i) {
@@ -148,10 +147,13 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
         if (!active_[k] && d.squaredNorm() > touch * touch) continue;
         const double distance = d.norm();
         const double overlap = touch - distance;
-        if (r[i] != cached_ri || r[j] != cached_rj || m[i] != cached_mi || m[j] != cached_mj) {
-          c = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), laws);
-          cached_ri = r[i], cached_rj = r[j], cached_mi = m[i], cached_mj = m[j];
+        // The pair's constants (R, m*, F_C, a_0, δ_C, ...) are derived once per list slot: the
+        // pair and its radii do not change until the list is rebuilt.
+        if (!constants_ready_[k]) {
+          pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), laws);
+          constants_ready_[k] = 1;
         }
+        const ContactConstants& c = pair_constants_[k];
         if (!in_contact(overlap, active_[k] != 0, c)) {
           active_[k] = 0;  // the neck broke: the contact and its history end
           pair_state_[k] = ContactState{};

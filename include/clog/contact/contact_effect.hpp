@@ -69,6 +69,8 @@ class ContactEffect final : public Effect {
   std::vector<ContactState> pair_state_;
   std::vector<std::uint8_t> active_;
   std::vector<PairKey> slot_ids_;  // ids of the pair in each slot of the current list
+  std::vector<ContactConstants> pair_constants_;  // per slot, derived when first needed
+  std::vector<std::uint8_t> constants_ready_;
   std::uint64_t list_build_ = ~std::uint64_t{0};
   std::uint64_t list_layout_ = ~std::uint64_t{0};
   std::unordered_map<PairKey, ContactState, PairKeyHash> carried_;  // remap scratch / restart
