@@ -11,9 +11,9 @@
 ///     gamma = 10 mJ/m^2, rolling angle 0.01 rad), all contact laws (ContactLaws defaults);
 ///   * a random dense packing (benchmarks/random_packing.hpp): N centres at random, radii uniform
 ///     in r (1 +- 0.05), a periodic cube for volume fraction phi = 0.66, relaxed by 400 sweeps
-///     of overlap removal: a jammed random cake under load, about 2.5 contacts per particle
-///     (coordination ~5) with a mean overlap of ~2 % of the diameter (the JKR equilibrium
-///     overlap is ~0.2 %); fixed seed; all at rest;
+///     of overlap removal: a random cake under load with a mean overlap of ~2 % of the diameter
+///     (the JKR equilibrium overlap is ~0.2 %), ~3.35 contacts per particle once the contact
+///     model acts (coordination ~6.7); in cell order; fixed seed; all at rest;
 ///   * fully periodic cube;
 ///   * time step = ContactEffect::collision_time(r, rho) / 20 with max_impact_speed = 0.1 m/s
 ///     (the limit is the time to cross the adhesive neck's range delta_C at that speed);

@@ -9,7 +9,7 @@
 /// then, repeatedly, every overlapping pair pushes both spheres apart along their line of centres
 /// by a share of the overlap. Above the jamming fraction (φ_J ≈ 0.64) the overlaps cannot all be
 /// removed and the relaxation ends in a jammed random packing with small residual overlaps — a
-/// cake under load, coordination ≈ 6 and more. The neighbour search is libclog's own.
+/// cake under load. The neighbour search is libclog's own. The spheres are returned in cell order.
 
 #include <cmath>
 #include <cstdint>
@@ -84,7 +84,14 @@ inline Packing random_dense_packing(std::size_t n, double r, double polydispersi
     out.mean_overlap = touching ? overlap_sum / double(touching) / (2.0 * r) : 0.0;
     out.contacts_per_particle = double(touching) / double(n);
   }
+  // Hand the packing over in cell order, so that every code that reads it (libclog, LAMMPS from
+  // the data file) starts spatially sorted, as LAMMPS's atom sorting and libclog's re-sorting
+  // would make it anyway.
+  list.build(store, domain);
+  const std::vector<std::uint32_t> order(list.cell_order().begin(), list.cell_order().end());
+  store.permute(order);
   out.position.assign(store.position().begin(), store.position().end());
+  out.radius.assign(store.radius().begin(), store.radius().end());
   return out;
 }
 
