@@ -19,14 +19,14 @@ void require_finite_vector(const char* parameter, const Vec3& v) {
 }  // namespace
 
 // Applies f to every per-particle array that is allocated, so that add/remove/permute/save stay
-// in step with the list of fields.
-template <class F>
-void ParticleStore::for_each_array(F&& f) {
-  f(position_); f(velocity_); f(angular_velocity_); f(force_);
-  f(radius_); f(mass_); f(inertia_); f(id_); f(flags_);
-  if (has(OptionalField::torque)) f(torque_);
-  if (has(OptionalField::charge)) f(charge_);
-  if (has(OptionalField::orientation)) f(orientation_);
+// in step with the list of fields. Self is ParticleStore or const ParticleStore.
+template <class Self, class F>
+void ParticleStore::for_each_array(Self& self, F&& f) {
+  f(self.position_); f(self.velocity_); f(self.angular_velocity_); f(self.force_);
+  f(self.radius_); f(self.mass_); f(self.inertia_); f(self.id_); f(self.flags_);
+  if (self.has(OptionalField::torque)) f(self.torque_);
+  if (self.has(OptionalField::charge)) f(self.charge_);
+  if (self.has(OptionalField::orientation)) f(self.orientation_);
 }
 
 std::uint64_t ParticleStore::add(const NewParticle& p) {
@@ -56,7 +56,7 @@ std::uint64_t ParticleStore::add(const NewParticle& p) {
 
 void ParticleStore::remove(std::size_t i) {
   const std::size_t last = size() - 1;
-  for_each_array([&](auto& a) {
+  for_each_array(*this, [&](auto& a) {
     a[i] = a[last];
     a.pop_back();
   });
@@ -69,7 +69,7 @@ std::size_t ParticleStore::remove_flagged(std::uint8_t flag) {
   for (std::size_t i = 0; i < n; ++i)
     if ((flags_[i] & flag) == 0) kept_.push_back(static_cast<std::uint32_t>(i));
   if (kept_.size() == n) return 0;
-  for_each_array([&](auto& a) {
+  for_each_array(*this, [&](auto& a) {
     for (std::size_t k = 0; k < kept_.size(); ++k) a[k] = a[kept_[k]];
     a.resize(kept_.size());
   });
@@ -81,7 +81,7 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
   if (order.size() != size())
     throw_out_of_range("ParticleStore::permute", "order.size()", double(order.size()),
                        "the number of particles");
-  for_each_array([&](auto& a) {
+  for_each_array(*this, [&](auto& a) {
     using T = typename std::decay_t<decltype(a)>::value_type;
     // Every field type is a plain array of numbers, so a byte buffer reused across calls holds
     // the copy: re-sorting allocates nothing once the buffer has grown.
@@ -111,8 +111,7 @@ void ParticleStore::save(BinaryWriter& out) const {
   out.write_tag("particles");
   out.write(enabled_.bits());
   out.write(next_id_);
-  auto& self = const_cast<ParticleStore&>(*this);  // for_each_array only reads here
-  self.for_each_array([&](auto& a) { out.write_array(std::span<const typename std::decay_t<decltype(a)>::value_type>(a)); });
+  for_each_array(*this, [&](const auto& a) { out.write_array(std::span(a)); });
 }
 
 void ParticleStore::load(BinaryReader& in) {
@@ -122,10 +121,10 @@ void ParticleStore::load(BinaryReader& in) {
   for (auto f : {OptionalField::charge, OptionalField::torque, OptionalField::orientation})
     if (bits & static_cast<std::uint8_t>(f)) enabled_ = enabled_ | f;
   next_id_ = in.read<std::uint64_t>();
-  for_each_array([&](auto& a) { in.read_array(a); });
+  for_each_array(*this, [&](auto& a) { in.read_array(a); });
   const std::size_t n = id_.size();
   bool consistent = true;
-  for_each_array([&](auto& a) { consistent = consistent && a.size() == n; });
+  for_each_array(*this, [&](auto& a) { consistent = consistent && a.size() == n; });
   if (!consistent) throw Error("ParticleStore::load: arrays of different lengths in the state");
   ++layout_version_;
 }

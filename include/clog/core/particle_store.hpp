@@ -124,8 +124,8 @@ class ParticleStore {
   void load(BinaryReader& in);
 
  private:
-  template <class F>
-  void for_each_array(F&& f);
+  template <class Self, class F>
+  static void for_each_array(Self& self, F&& f);
 
   std::vector<Vec3> position_, velocity_, angular_velocity_, force_, torque_;
   std::vector<double> radius_, mass_, inertia_, charge_;
