@@ -21,5 +21,6 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(contact)
+add_subdirectory(electrostatics)
 add_subdirectory(io)
 add_subdirectory(package)

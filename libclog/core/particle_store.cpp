@@ -37,6 +37,8 @@ std::uint64_t ParticleStore::add(const NewParticle& p) {
   require_finite_vector("angular_velocity", p.angular_velocity);
   require_finite("ParticleStore::add", "charge", p.charge);
 
+  // A charged particle needs the charge field: allocate it rather than drop the charge.
+  if (p.charge != 0.0 && !has(OptionalField::charge)) enable(OptionalField::charge);
   const double mass = 4.0 / 3.0 * units::pi * p.radius * p.radius * p.radius * p.density;
   position_.push_back(p.position);
   velocity_.push_back(p.velocity);

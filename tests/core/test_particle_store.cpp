@@ -45,9 +45,23 @@ TEST_CASE("ids are stable through removal and permutation") {
   CHECK(s.add(sphere(9, 1e-6)) == 5);  // ids are never reused
 }
 
+TEST_CASE("a charged particle allocates the charge field instead of losing its charge") {
+  ParticleStore s;
+  NewParticle neutral = sphere(1, 1e-6);
+  neutral.charge = 0.0;
+  s.add(neutral);
+  CHECK_FALSE(s.has(OptionalField::charge));
+  s.add(sphere(2, 1e-6));  // charge 2e-15 C
+  REQUIRE(s.has(OptionalField::charge));
+  CHECK(s.charge()[0] == 0.0);
+  CHECK(s.charge()[1] == 2e-15);
+}
+
 TEST_CASE("optional fields exist only when enabled") {
   ParticleStore s;
-  s.add(sphere(1, 1e-6));
+  NewParticle neutral = sphere(1, 1e-6);
+  neutral.charge = 0.0;
+  s.add(neutral);
   CHECK(s.charge().empty());
   CHECK(s.torque().empty());
   CHECK(s.orientation().empty());

@@ -53,7 +53,7 @@ struct NewParticle {
   Vec3 angular_velocity = Vec3::Zero();  ///< rad/s
   double radius = 0.0;                   ///< m, > 0
   double density = 0.0;                  ///< kg/m³, > 0
-  double charge = 0.0;                   ///< C; stored only if the charge field is enabled
+  double charge = 0.0;                   ///< C; a non-zero charge enables the charge field
 };
 
 /// Structure-of-arrays store of spherical particles.

@@ -1,0 +1,9 @@
+#pragma once
+/// @file
+/// @defgroup electrostatics clog::electrostatics
+/// The Coulomb field of charged particles (the paper's Eqs. 9–10) through one FieldSolver
+/// interface, and the Coulomb effect. So far: the exact direct sum in open space.
+
+#include "clog/electrostatics/coulomb_effect.hpp"
+#include "clog/electrostatics/direct_sum.hpp"
+#include "clog/electrostatics/field_solver.hpp"

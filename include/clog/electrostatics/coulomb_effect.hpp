@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// The Coulomb force on charged particles, F_i = q_i E(x_i) (the paper's Eq. 9), from any
+/// FieldSolver, refreshed at its own period.
+
+#include <memory>
+#include <vector>
+
+#include "clog/core/effect.hpp"
+#include "clog/electrostatics/field_solver.hpp"
+
+namespace clog::electrostatics {
+
+/// Effect "coulomb (<method>)": evaluates the field of all charges with the given solver and adds
+/// q_i E_i to every particle. The charge field of the store is allocated when the effect is
+/// registered; a scene without charges simply does not register it (and so has no solver and no
+/// buffers). The long-range field changes slowly next to contacts, so `refresh_period` k > 1
+/// evaluates it every k-th step and reuses it in between (the scheduler caches it).
+class CoulombEffect final : public Effect {
+ public:
+  CoulombEffect(std::unique_ptr<FieldSolver> solver, int refresh_period = 1);
+
+  std::string name() const override { return "coulomb (" + solver_->name() + ")"; }
+  FieldSet required_fields() const override { return OptionalField::charge; }
+  int refresh_period() const override { return refresh_period_; }
+  void add_forces(const StepContext& context, const ParticleStore& particles, ForceSink sink) override;
+
+  /// The field at every particle from the last evaluation, V/m.
+  std::span<const Vec3> field() const { return field_; }
+
+ private:
+  std::unique_ptr<FieldSolver> solver_;
+  int refresh_period_;
+  std::vector<Vec3> field_;  // reused across steps
+};
+
+}  // namespace clog::electrostatics

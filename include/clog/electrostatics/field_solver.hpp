@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The one interface of every electrostatic method: the Coulomb field and potential of a set of
+/// point charges at the charges themselves (the paper's Eq. 9; SI units).
+
+#include <span>
+#include <string>
+
+#include "clog/core/vec3.hpp"
+
+namespace clog::electrostatics {
+
+/// Charges and where to evaluate: the field E_i = Σ_{j≠i} q_j k(r_ij) r_ij / (4π ε r_ij³) and the
+/// potential φ_i = Σ_{j≠i} q_j / (4π ε r_ij) at every charge. `radius` may be empty (point
+/// charges) or give each charge's sphere radius, which sets the treatment of overlaps (see
+/// DirectSum).
+struct ChargeSet {
+  std::span<const Vec3> position;  ///< m
+  std::span<const double> charge;  ///< C
+  std::span<const double> radius;  ///< m, empty or one per charge
+};
+
+/// A method computing the field and potential of a ChargeSet. Implementations: DirectSum (open
+/// boundaries, exact; the reference). FMM, Ewald, PME and the paper's mixed periodicity are to
+/// come through this interface, so that a distributed solver can slot in later.
+class FieldSolver {
+ public:
+  virtual ~FieldSolver() = default;
+  virtual std::string name() const = 0;
+  /// Writes E (V/m) and φ (V) for every charge; `potential` may be empty.
+  virtual void compute(const ChargeSet& charges, std::span<Vec3> field,
+                       std::span<double> potential) = 0;
+};
+
+}  // namespace clog::electrostatics

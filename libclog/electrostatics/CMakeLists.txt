@@ -1,0 +1,5 @@
+clog_add_module(electrostatics
+  SOURCES
+    coulomb_effect.cpp
+    direct_sum.cpp
+  PUBLIC_DEPENDS clog::core)

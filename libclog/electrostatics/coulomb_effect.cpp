@@ -1,0 +1,22 @@
+#include "clog/electrostatics/coulomb_effect.hpp"
+
+#include "clog/core/error.hpp"
+
+namespace clog::electrostatics {
+
+CoulombEffect::CoulombEffect(std::unique_ptr<FieldSolver> solver, int refresh_period)
+    : solver_(std::move(solver)), refresh_period_(refresh_period) {
+  if (!solver_) throw Error("CoulombEffect: null solver");
+  if (refresh_period < 1)
+    throw_out_of_range("CoulombEffect", "refresh_period", refresh_period, "an integer >= 1");
+}
+
+void CoulombEffect::add_forces(const StepContext&, const ParticleStore& particles, ForceSink sink) {
+  const std::size_t n = particles.size();
+  field_.resize(n);
+  solver_->compute({particles.position(), particles.charge(), particles.radius()}, field_, {});
+  const auto q = particles.charge();
+  for (std::size_t i = 0; i < n; ++i) sink.force[i] += q[i] * field_[i];  // Eq. 9
+}
+
+}  // namespace clog::electrostatics
