@@ -6,4 +6,5 @@
 
 #include "clog/electrostatics/coulomb_effect.hpp"
 #include "clog/electrostatics/direct_sum.hpp"
+#include "clog/electrostatics/ewald.hpp"
 #include "clog/electrostatics/field_solver.hpp"

@@ -1,4 +1,5 @@
 clog_add_test_suite(electrostatics
   SOURCES
     test_direct_sum.cpp
+    test_ewald.cpp
   LIBS clog::electrostatics)
