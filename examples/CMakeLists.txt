@@ -1,3 +1,4 @@
 # Literate example drivers; each folder also builds on its own against an installed libclog.
 add_subdirectory(01_frozen_capture)
 add_subdirectory(02_collision)
+add_subdirectory(03_field)
