@@ -24,6 +24,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt 9 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(FFTW3 REQUIRED)  # cmake/FindFFTW3.cmake
 
 add_subdirectory(libclog)
 
@@ -48,4 +50,4 @@ configure_package_config_file(cmake/clogConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/clogConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/clogConfig.cmake ${PROJECT_BINARY_DIR}/clogConfigVersion.cmake
-  DESTINATION ${CLOG_CMAKE_DIR})
+  cmake/FindFFTW3.cmake DESTINATION ${CLOG_CMAKE_DIR})

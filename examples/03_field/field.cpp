@@ -14,8 +14,8 @@
 //
 // Input CSV: header x,y,z,q (SI) and optionally a column r (radii: overlap treatment of the
 // direct sum). Output CSV: header Ex,Ey,Ez,phi, one row per input particle in input order.
-// Methods available now: direct (open boundaries) and ewald (--periodic xyz, --box needed).
-// fmm, pme and the paper's mixed periodicity (yz) are planned (issue 4) and refused clearly.
+// Methods available now: direct (open boundaries), ewald and pme (--periodic xyz, --box needed).
+// fmm and the paper's mixed periodicity (yz) are planned (issue 4) and refused clearly.
 //
 // Builds on: nothing beyond reading a CSV. Expected output: README.md beside this file.
 // =================================================================================================
@@ -113,7 +113,7 @@ Charges read_csv(const std::string& path) {
 // Step 2: the method. "auto" picks what the boundary conditions need.
 std::unique_ptr<FieldSolver> make_solver(const Options& o) {
   std::string method = o.method;
-  if (method == "auto") method = o.periodic == "none" ? "direct" : "ewald";
+  if (method == "auto") method = o.periodic == "none" ? "direct" : "pme";
   if (method == "direct") {
     if (o.periodic != "none") throw Error("--method direct has open boundaries: use --periodic none");
     return std::make_unique<DirectSum>(o.permittivity);
@@ -123,8 +123,13 @@ std::unique_ptr<FieldSolver> make_solver(const Options& o) {
       throw Error("--method ewald needs --periodic xyz (the mixed yz periodicity is not implemented yet)");
     return std::make_unique<Ewald>(EwaldParams{.box = o.box, .permittivity = o.permittivity, .accuracy = o.accuracy});
   }
-  if (method == "fmm" || method == "pme")
-    throw Error(fmt::format("--method {} is not implemented yet (issue 4); use direct or ewald", method));
+  if (method == "pme") {
+    if (o.periodic != "xyz") throw Error("--method pme needs --periodic xyz");
+    return std::make_unique<ParticleMeshEwald>(
+        PmeParams{.ewald = {.box = o.box, .permittivity = o.permittivity, .accuracy = o.accuracy}});
+  }
+  if (method == "fmm")
+    throw Error("--method fmm is not implemented yet (issue 4); use direct, ewald or pme");
   throw Error(fmt::format("--method {} is not one of direct, ewald, fmm, pme, auto", method));
 }
 
@@ -142,6 +147,8 @@ int main(int argc, char** argv) try {
   solver->compute({c.x, c.q, c.r}, E, phi);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print(stderr, "clog_field: {} charges, method {}, {:.4g} s\n", c.x.size(), solver->name(), seconds);
+  if (auto* pme = dynamic_cast<ParticleMeshEwald*>(solver.get()))
+    fmt::print(stderr, "  pme: grid {}×{}×{} (accuracy {})\n", pme->grid()[0], pme->grid()[1], pme->grid()[2], o.accuracy);
   if (auto* ewald = dynamic_cast<Ewald*>(solver.get()))
     fmt::print(stderr, "  ewald: alpha = {:.6g} 1/m, r_c = {:.6g} m, k_max = {:.6g} 1/m (accuracy {})\n",
                ewald->splitting(), ewald->real_cutoff(), ewald->reciprocal_cutoff(), o.accuracy);

@@ -8,3 +8,4 @@
 #include "clog/electrostatics/direct_sum.hpp"
 #include "clog/electrostatics/ewald.hpp"
 #include "clog/electrostatics/field_solver.hpp"
+#include "clog/electrostatics/particle_mesh_ewald.hpp"

@@ -3,4 +3,6 @@ clog_add_module(electrostatics
     coulomb_effect.cpp
     direct_sum.cpp
     ewald.cpp
-  PUBLIC_DEPENDS clog::core)
+    particle_mesh_ewald.cpp
+  PUBLIC_DEPENDS clog::core
+  PRIVATE_DEPENDS FFTW3::fftw3)

@@ -25,20 +25,22 @@ Ewald::Ewald(const EwaldParams& p) : params_(p) {
   k_max_ = 2.0 * alpha_ * log_eps;
 }
 
-void Ewald::compute(const ChargeSet& c, std::span<Vec3> field, std::span<double> potential) {
+namespace {
+void check_sizes(const char* who, const ChargeSet& c, std::span<Vec3> field, std::span<double> potential) {
   const std::size_t n = c.position.size();
   if (c.charge.size() != n || field.size() != n || (!potential.empty() && potential.size() != n))
-    throw Error(fmt::format("Ewald::compute: {} positions but {} charges, {} field and {} potential entries",
+    throw Error(fmt::format("{}: {} positions but {} charges, {} field and {} potential entries", who,
                             n, c.charge.size(), field.size(), potential.size()));
+}
+}  // namespace
+
+void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<double> potential) const {
+  const std::size_t n = c.position.size();
   const Vec3& L = params_.box;
-  const double V = L.prod();
-  const double k_c = 1.0 / (4.0 * units::pi * params_.permittivity);
   const double alpha = alpha_, rc2 = r_cut_ * r_cut_;
   const double two_alpha_over_sqrt_pi = 2.0 * alpha / std::sqrt(units::pi);
   int images[3];
   for (int a = 0; a < 3; ++a) images[a] = int(std::ceil(r_cut_ / L[a]));
-  double Q = 0.0;
-  for (double q : c.charge) Q += q;
 
   // Real space: every image within r_c of every charge (minimum-image-free, so r_c may exceed L/2).
   parallel_for(n, 64, [&](std::size_t i) {
@@ -62,6 +64,29 @@ void Ewald::compute(const ChargeSet& c, std::span<Vec3> field, std::span<double>
     field[i] = E;
     if (!potential.empty()) potential[i] = phi;
   });
+}
+
+void Ewald::finish(const ChargeSet& c, std::span<Vec3> field, std::span<double> potential) const {
+  const double V = params_.box.prod();
+  const double k_c = 1.0 / (4.0 * units::pi * params_.permittivity);
+  const double two_alpha_over_sqrt_pi = 2.0 * alpha_ / std::sqrt(units::pi);
+  double Q = 0.0;
+  for (double q : c.charge) Q += q;
+  for (std::size_t i = 0; i < field.size(); ++i) {
+    field[i] *= k_c;
+    if (!potential.empty())
+      potential[i] = k_c * (potential[i] - two_alpha_over_sqrt_pi * c.charge[i] -
+                            units::pi * Q / (V * alpha_ * alpha_));
+  }
+}
+
+void Ewald::compute(const ChargeSet& c, std::span<Vec3> field, std::span<double> potential) {
+  check_sizes("Ewald::compute", c, field, potential);
+  real_space_sum(c, field, potential);
+  const std::size_t n = c.position.size();
+  const Vec3& L = params_.box;
+  const double V = L.prod();
+  const double alpha = alpha_;
 
   // Reciprocal space: k = 2π (l/L_x, m/L_y, n/L_z), |k| <= k_max, k ≠ 0.
   int kmax[3];
@@ -87,13 +112,7 @@ void Ewald::compute(const ChargeSet& c, std::span<Vec3> field, std::span<double>
         }
       }
 
-  // Self term and neutralising background (potential only), then the Coulomb constant.
-  for (std::size_t i = 0; i < n; ++i) {
-    field[i] *= k_c;
-    if (!potential.empty())
-      potential[i] = k_c * (potential[i] - two_alpha_over_sqrt_pi * c.charge[i] -
-                            units::pi * Q / (V * alpha * alpha));
-  }
+  finish(c, field, potential);  // self term, neutralising background, Coulomb constant
 }
 
 }  // namespace clog::electrostatics

@@ -91,3 +91,33 @@ TEST_CASE("Ewald input is validated") {
   CHECK_THROWS_WITH(Ewald({.box = Vec3(1, 0, 1)}), Catch::Contains("box = 0"));
   CHECK_THROWS_WITH(Ewald({.box = Vec3(1, 1, 1), .accuracy = 0.5}), Catch::Contains("accuracy = 0.5"));
 }
+
+TEST_CASE("smooth PME agrees with classic Ewald within the requested accuracy") {
+  // Random charges of one sign (net charge, as in the clogging scene) in an elongated box;
+  // relative L2 error of the field against classic Ewald at 1e-13.
+  Rng rng(7);
+  const Vec3 box(4.0, 2.0, 3.0);
+  std::vector<Vec3> x(60);
+  std::vector<double> q(60);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = Vec3(rng.uniform(0, 4), rng.uniform(0, 2), rng.uniform(0, 3));
+    q[i] = rng.uniform(0.5, 1.5);
+  }
+  std::vector<Vec3> E_ref(x.size()), E(x.size());
+  std::vector<double> phi_ref(x.size()), phi(x.size());
+  Ewald({.box = box, .permittivity = unit_eps, .accuracy = 1e-13}).compute({x, q, {}}, E_ref, phi_ref);
+  for (double accuracy : {1e-4, 1e-6, 1e-8}) {
+    ParticleMeshEwald pme({.ewald = {.box = box, .permittivity = unit_eps, .accuracy = accuracy}});
+    pme.compute({x, q, {}}, E, phi);
+    double num = 0, den = 0, num_phi = 0, den_phi = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      num += (E[i] - E_ref[i]).squaredNorm();
+      den += E_ref[i].squaredNorm();
+      num_phi += std::pow(phi[i] - phi_ref[i], 2);
+      den_phi += phi_ref[i] * phi_ref[i];
+    }
+    INFO("accuracy " << accuracy << ", grid " << pme.grid()[0] << "×" << pme.grid()[1] << "×" << pme.grid()[2]);
+    CHECK(std::sqrt(num / den) <= accuracy);
+    CHECK(std::sqrt(num_phi / den_phi) <= accuracy);
+  }
+}

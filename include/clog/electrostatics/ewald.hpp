@@ -30,6 +30,12 @@ class Ewald final : public FieldSolver {
   std::string name() const override { return "ewald"; }
   void compute(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) override;
   double splitting() const { return alpha_; }  ///< α, 1/m
+
+  /// Building blocks shared with particle-mesh Ewald. real_space_sum writes the real-space sums
+  /// Σ_j Σ'_n q_j erfc(αr)/r and its field (without the factor k); finish adds the self term and
+  /// the background to φ and multiplies both by k = 1/(4π ε).
+  void real_space_sum(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) const;
+  void finish(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) const;
   double real_cutoff() const { return r_cut_; }
   double reciprocal_cutoff() const { return k_max_; }  ///< 1/m
 

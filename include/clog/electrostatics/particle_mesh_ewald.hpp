@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// Smooth particle-mesh Ewald (Essmann et al., J. Chem. Phys. 103, 8577, 1995) for a triply
+/// periodic box: the real-space part of Ewald plus a reciprocal part on a grid through FFTW.
+
+#include <memory>
+
+#include "clog/electrostatics/ewald.hpp"
+
+namespace clog::electrostatics {
+
+/// Parameters of a ParticleMeshEwald.
+struct PmeParams {
+  EwaldParams ewald;        ///< box, permittivity, accuracy, real-space cut-off (as for Ewald)
+  int order = 0;            ///< B-spline order p (even, 4..12); 0: from the accuracy (6 at 1e-4, 8 at 1e-6, 10 at 1e-8, 12 below)
+  double grid_factor = 1.25; ///< grid points per axis = grid_factor × k_max L/π (rounded up to an
+                            ///< FFT-friendly size); raise for more accuracy at more cost
+};
+
+/// Same splitting (with a third of the error budget for the real-space truncation) and the same
+/// real-space, self and background terms as Ewald; the reciprocal sum
+/// Σ_{k≠0} e^{−k²/4α²}/k² |S(k)|² is evaluated by spreading the charges on a K₁×K₂×K₃ grid with
+/// cardinal B-splines of order p, one forward and one backward FFT, and interpolating back (field
+/// by the splines' derivatives). The grid is chosen from the accuracy so that it resolves Ewald's
+/// k_max; the error then falls as the grid is refined and p raised (the accuracy sweep of the
+/// benchmarks shows the price). Cost O(N + K log K) for the reciprocal part.
+class ParticleMeshEwald final : public FieldSolver {
+ public:
+  explicit ParticleMeshEwald(const PmeParams& params);
+  ~ParticleMeshEwald() override;
+  std::string name() const override { return "pme"; }
+  void compute(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) override;
+  std::array<int, 3> grid() const { return grid_; }
+
+ private:
+  struct Fft;  // FFTW plans and buffers, kept across calls
+  PmeParams params_;
+  Ewald real_space_;  // α, r_c and the real-space/self/background terms
+  std::array<int, 3> grid_;
+  std::unique_ptr<Fft> fft_;
+};
+
+}  // namespace clog::electrostatics
