@@ -2,4 +2,5 @@ clog_add_test_suite(electrostatics
   SOURCES
     test_direct_sum.cpp
     test_ewald.cpp
+    test_hard_cases.cpp
   LIBS clog::electrostatics)

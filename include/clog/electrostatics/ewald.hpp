@@ -23,7 +23,8 @@ struct EwaldParams {
 /// "tin foil" (conducting surroundings), the usual choice for periodic systems. α and the cut-offs
 /// follow from the accuracy ε with erfc(α r_c) ≈ ε and e^{−k_max²/4α²} ≈ ε (Kolafa & Perram 1992):
 /// α = √(−ln ε)/r_c, k_max = 2α √(−ln ε). Cost O(N² (r_c/L)³ + N k_max³): the reference for
-/// particle-mesh Ewald, not a method for large N.
+/// particle-mesh Ewald, not a method for large N. Coincident charges (r = 0) skip their real-space
+/// interaction, as the direct sum without radii does, so results stay finite.
 class Ewald final : public FieldSolver {
  public:
   explicit Ewald(const EwaldParams& params);
