@@ -20,3 +20,10 @@ add_executable(clog_bench_restitution restitution_accuracy.cpp)
 target_link_libraries(clog_bench_restitution PRIVATE clog::contact)
 target_compile_definitions(clog_bench_restitution PRIVATE CLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clog_set_warnings(clog_bench_restitution)
+
+# Electrostatic field methods: time against N (direct sum, PME) and the price of accuracy (Ewald,
+# PME against a 1e-13 Ewald reference); run by benchmarks/run_field.sh.
+add_executable(clog_bench_field field_methods.cpp)
+target_link_libraries(clog_bench_field PRIVATE clog::electrostatics)
+target_compile_definitions(clog_bench_field PRIVATE CLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+clog_set_warnings(clog_bench_field)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Electrostatics benchmarks: time of one field evaluation against N (direct sum, open; PME,
+# periodic, accuracy 1e-6; 1 and 2 threads) and the price of accuracy (Ewald and PME against a
+# 1e-13 Ewald reference). Builds (Release), runs, plots.
+#
+#   bash benchmarks/run_field.sh [--build-dir DIR] [--out DIR] [--max-n N] [--max-seconds S]
+#                                [--wait-idle S]
+#
+#   --build-dir    CMake build directory (default: build/ in the repository)
+#   --out          results directory (default: benchmarks/results/, git-ignored)
+#   --max-n        largest N of the scaling runs (default 100000)
+#   --max-seconds  skip a scaling point predicted (N² from the previous size) to take longer than
+#                  S s per evaluation (default 40)
+#   --wait-idle    before each configuration wait up to S s for idle CPUs (default 120; 0: never)
+#
+# About 2.5 minutes on a 2-core machine with idle CPUs. The machine should be otherwise idle (hence
+# --wait-idle; the CSV headers record the load).
+set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
+source "$(dirname "$0")/common.sh"
+
+build="$src_dir/build"
+out="$bench_dir/results"
+max_n=100000
+max_seconds=40
+wait_idle=120
+while (($#)); do
+  case $1 in
+    --build-dir) build=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --max-n) max_n=$2; shift 2 ;;
+    --max-seconds) max_seconds=$2; shift 2 ;;
+    --wait-idle) wait_idle=$2; shift 2 ;;
+    -h|--help) print_help ;;
+    *) unknown_argument "$1" ;;
+  esac
+done
+mkdir -p "$out"
+
+build_benchmarks "$build" clog_bench_field
+
+heading "electrostatic field methods"
+"$build/bin/clog_bench_field" --out "$out" --max-n "$max_n" --max-seconds "$max_seconds" \
+  --wait-idle "$wait_idle"
+
+plot_with_python "$bench_dir/plot_field.py" --out "$out"
