@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <vector>
 
 #include <fmt/format.h>
@@ -39,10 +40,67 @@ void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<
   const Vec3& L = params_.box;
   const double alpha = alpha_, rc2 = r_cut_ * r_cut_;
   const double two_alpha_over_sqrt_pi = 2.0 * alpha / std::sqrt(units::pi);
+  // The pair term: erfc(αr)/r into φ and its field into E, for one displacement d = x_i − x_j.
+  auto add_pair = [&](const Vec3& d, double qj, Vec3& E, double& phi) {
+    const double r2 = d.squaredNorm();
+    if (r2 >= rc2 || r2 == 0.0) return;  // r = 0: the charge itself (self term in finish())
+    const double r = std::sqrt(r2);
+    const double erfc_term = std::erfc(alpha * r) / r;
+    phi += qj * erfc_term;
+    E += qj * (erfc_term + two_alpha_over_sqrt_pi * std::exp(-alpha * alpha * r2)) / r2 * d;
+  };
+
+  // With at least 3 cells of edge >= r_c per axis, only the 27 neighbouring cells can hold
+  // partners, each at its minimum image: O(N) work per charge instead of O(N).
+  int ncell[3];
+  bool use_cells = true;
+  for (int a = 0; a < 3; ++a) {
+    ncell[a] = int(std::floor(L[a] / r_cut_));
+    use_cells = use_cells && ncell[a] >= 3;
+  }
+  if (use_cells) {
+    const std::size_t cells = std::size_t(ncell[0]) * ncell[1] * ncell[2];
+    std::vector<std::uint32_t> cell_of(n), order(n);
+    std::vector<std::uint32_t> start(cells + 1, 0);
+    auto coordinate = [&](double x, int a) {
+      const double u = x / L[a] - std::floor(x / L[a]);  // in [0, 1)
+      return std::min(int(u * ncell[a]), ncell[a] - 1);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      const int cx = coordinate(c.position[i][0], 0), cy = coordinate(c.position[i][1], 1),
+                cz = coordinate(c.position[i][2], 2);
+      cell_of[i] = std::uint32_t((cz * ncell[1] + cy) * ncell[0] + cx);
+      ++start[cell_of[i] + 1];
+    }
+    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = std::uint32_t(i);
+    parallel_for(n, 64, [&](std::size_t i) {
+      const int c0 = int(cell_of[i] % ncell[0]), c1 = int(cell_of[i] / ncell[0] % ncell[1]),
+                c2 = int(cell_of[i] / ncell[0] / ncell[1]);
+      Vec3 E = Vec3::Zero();
+      double phi = 0.0;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int cell = (((c2 + dz + ncell[2]) % ncell[2]) * ncell[1] + (c1 + dy + ncell[1]) % ncell[1]) *
+                                 ncell[0] + (c0 + dx + ncell[0]) % ncell[0];
+            for (std::uint32_t k = start[cell]; k < start[cell + 1]; ++k) {
+              const std::uint32_t j = order[k];
+              Vec3 d = c.position[i] - c.position[j];
+              for (int a = 0; a < 3; ++a) d[a] -= L[a] * std::nearbyint(d[a] / L[a]);
+              add_pair(d, c.charge[j], E, phi);
+            }
+          }
+      field[i] = E;
+      if (!potential.empty()) potential[i] = phi;
+    });
+    return;
+  }
+
   int images[3];
   for (int a = 0; a < 3; ++a) images[a] = int(std::ceil(r_cut_ / L[a]));
-
-  // Real space: every image within r_c of every charge (minimum-image-free, so r_c may exceed L/2).
+  // Otherwise every image within r_c of every charge (no minimum image, so r_c may exceed L/2).
   parallel_for(n, 64, [&](std::size_t i) {
     Vec3 E = Vec3::Zero();
     double phi = 0.0;
@@ -52,13 +110,7 @@ void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<
       for (int nx = -images[0]; nx <= images[0]; ++nx)
         for (int ny = -images[1]; ny <= images[1]; ++ny)
           for (int nz = -images[2]; nz <= images[2]; ++nz) {
-            const Vec3 d = d0 + Vec3(nx * L[0], ny * L[1], nz * L[2]);
-            const double r2 = d.squaredNorm();
-            if (r2 >= rc2 || r2 == 0.0) continue;  // r = 0: the charge itself (self term below)
-            const double r = std::sqrt(r2);
-            const double erfc_term = std::erfc(alpha * r) / r;
-            phi += c.charge[j] * erfc_term;
-            E += c.charge[j] * (erfc_term + two_alpha_over_sqrt_pi * std::exp(-alpha * alpha * r2)) / r2 * d;
+            add_pair(d0 + Vec3(nx * L[0], ny * L[1], nz * L[2]), c.charge[j], E, phi);
           }
     }
     field[i] = E;

@@ -69,15 +69,24 @@ EwaldParams split_budget(EwaldParams e) {
 }
 }  // namespace
 
-ParticleMeshEwald::ParticleMeshEwald(const PmeParams& params)
-    : params_(with_order(params)), real_space_(split_budget(params.ewald)) {
+ParticleMeshEwald::ParticleMeshEwald(const PmeParams& params) : params_(with_order(params)) {
   const PmeParams& p = params_;
   if (p.order < 4 || p.order > 12 || p.order % 2)
     throw_out_of_range("ParticleMeshEwald", "order", p.order, "an even number in 4..12");
   require_positive("ParticleMeshEwald", "grid_factor", p.grid_factor);
+  Ewald check(p.ewald);  // validates box, permittivity, accuracy and cut-off now
+  grid_ = {0, 0, 0};
+  if (p.ewald.real_cutoff > 0.0) setup(p.ewald.real_cutoff);
+}
+
+void ParticleMeshEwald::setup(double real_cutoff) {
+  const PmeParams& p = params_;
+  EwaldParams e = split_budget(p.ewald);
+  e.real_cutoff = real_cutoff;
+  real_space_.emplace(e);
   const Vec3& L = p.ewald.box;
   for (int a = 0; a < 3; ++a)
-    grid_[a] = fft_friendly(int(std::ceil(p.grid_factor * real_space_.reciprocal_cutoff() * L[a] / units::pi)) + 1);
+    grid_[a] = fft_friendly(int(std::ceil(p.grid_factor * real_space_->reciprocal_cutoff() * L[a] / units::pi)) + 1);
 
   fft_ = std::make_unique<Fft>();
   auto& f = *fft_;
@@ -101,7 +110,7 @@ ParticleMeshEwald::ParticleMeshEwald(const PmeParams& params)
     }
   }
   // C(m) = e^{−π² m² / α²} / (π V m²), m = (m_x/L_x, m_y/L_y, m_z/L_z) ≠ 0 (Essmann Eq. 2.7).
-  const double alpha = real_space_.splitting(), V = L.prod();
+  const double alpha = real_space_->splitting(), V = L.prod();
   f.influence.resize(cells);
   for (int kz = 0; kz < grid_[2]; ++kz)
     for (int ky = 0; ky < grid_[1]; ++ky)
@@ -122,7 +131,11 @@ void ParticleMeshEwald::compute(const ChargeSet& c, std::span<Vec3> field, std::
   if (c.charge.size() != n || field.size() != n || (!potential.empty() && potential.size() != n))
     throw Error(fmt::format("ParticleMeshEwald::compute: {} positions but {} charges, {} field and "
                             "{} potential entries", n, c.charge.size(), field.size(), potential.size()));
-  real_space_.real_space_sum(c, field, potential);
+  if (!real_space_) {  // automatic cut-off, from the first charge set's density
+    const Vec3& L = params_.ewald.box;
+    setup(std::min(0.5 * L.minCoeff(), 3.5 * std::cbrt(L.prod() / double(std::max<std::size_t>(n, 1)))));
+  }
+  real_space_->real_space_sum(c, field, potential);
 
   auto& f = *fft_;
   const int p = params_.order;
@@ -175,7 +188,7 @@ void ParticleMeshEwald::compute(const ChargeSet& c, std::span<Vec3> field, std::
     if (!potential.empty()) potential[i] += phi;
     for (int a = 0; a < 3; ++a) field[i][a] -= grad[a] * K[a] / L[a];  // du/dx = K/L
   }
-  real_space_.finish(c, field, potential);
+  real_space_->finish(c, field, potential);
 }
 
 }  // namespace clog::electrostatics

@@ -121,3 +121,23 @@ TEST_CASE("smooth PME agrees with classic Ewald within the requested accuracy") 
     CHECK(std::sqrt(num_phi / den_phi) <= accuracy);
   }
 }
+
+TEST_CASE("Ewald's cell-list real space (short cut-off) agrees with the all-pairs sum") {
+  // r_c = 1.5 in a box of 6 gives 4 cells per axis: the 27-cell search with minimum images.
+  // The reference uses r_c = 3 (2 cells: every pair and image); both at accuracy 1e-9.
+  Rng rng(3);
+  std::vector<Vec3> x(200);
+  std::vector<double> q(200);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = Vec3(rng.uniform(0, 6), rng.uniform(0, 6), rng.uniform(0, 6));
+    q[i] = rng.uniform(-1, 1);
+  }
+  std::vector<Vec3> E_ref(x.size()), E(x.size());
+  std::vector<double> phi_ref(x.size()), phi(x.size());
+  Ewald({.box = Vec3::Constant(6), .permittivity = unit_eps, .accuracy = 1e-12}).compute({x, q, {}}, E_ref, phi_ref);
+  Ewald({.box = Vec3::Constant(6), .permittivity = unit_eps, .accuracy = 1e-9, .real_cutoff = 1.5})
+      .compute({x, q, {}}, E, phi);
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) num += (E[i] - E_ref[i]).squaredNorm(), den += E_ref[i].squaredNorm();
+  CHECK(std::sqrt(num / den) <= 1e-9);
+}

@@ -3,7 +3,9 @@
 /// Smooth particle-mesh Ewald (Essmann et al., J. Chem. Phys. 103, 8577, 1995) for a triply
 /// periodic box: the real-space part of Ewald plus a reciprocal part on a grid through FFTW.
 
+#include <array>
 #include <memory>
+#include <optional>
 
 #include "clog/electrostatics/ewald.hpp"
 
@@ -11,7 +13,10 @@ namespace clog::electrostatics {
 
 /// Parameters of a ParticleMeshEwald.
 struct PmeParams {
-  EwaldParams ewald;        ///< box, permittivity, accuracy, real-space cut-off (as for Ewald)
+  /// box, permittivity, accuracy, real-space cut-off. A cut-off of 0 is chosen at the first
+  /// compute() as min(L_min/2, 3.5 (V/N)^{1/3}) (about 180 partners per charge), which keeps the
+  /// real-space work O(N); the grid follows from it.
+  EwaldParams ewald;
   int order = 0;            ///< B-spline order p (even, 4..12); 0: from the accuracy (6 at 1e-4, 8 at 1e-6, 10 at 1e-8, 12 below)
   double grid_factor = 1.25; ///< grid points per axis = grid_factor × k_max L/π (rounded up to an
                             ///< FFT-friendly size); raise for more accuracy at more cost
@@ -30,12 +35,14 @@ class ParticleMeshEwald final : public FieldSolver {
   ~ParticleMeshEwald() override;
   std::string name() const override { return "pme"; }
   void compute(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) override;
+  /// The grid (zero until the first compute() when the cut-off is automatic).
   std::array<int, 3> grid() const { return grid_; }
 
  private:
   struct Fft;  // FFTW plans and buffers, kept across calls
+  void setup(double real_cutoff);
   PmeParams params_;
-  Ewald real_space_;  // α, r_c and the real-space/self/background terms
+  std::optional<Ewald> real_space_;  // α, r_c and the real-space/self/background terms
   std::array<int, 3> grid_;
   std::unique_ptr<Fft> fft_;
 };
