@@ -124,11 +124,6 @@ double relative_l2_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
   return std::sqrt(num / den);
 }
 
-/// B-spline order PME picks for an accuracy (the rule documented in PmeParams::order).
-int pme_default_order(double accuracy) {
-  return accuracy >= 1e-4 ? 6 : accuracy >= 1e-6 ? 8 : accuracy >= 1e-8 ? 10 : 12;
-}
-
 std::string ewald_description(const es::Ewald& e) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "alpha=%.4g/m r_c=%.4g m k_max=%.4g/m", e.splitting(),
@@ -136,15 +131,12 @@ std::string ewald_description(const es::Ewald& e) {
   return buf;
 }
 
-std::string pme_description(const es::PmeParams& p, const es::ParticleMeshEwald& pme) {
-  // PME's real-space part is an Ewald at a third of the accuracy (see ParticleMeshEwald).
-  es::EwaldParams third = p.ewald;
-  third.accuracy /= 3.0;
+/// The parameters PME chose (after its first compute()).
+std::string pme_description(const es::ParticleMeshEwald& pme) {
   const auto g = pme.grid();
   char buf[96];
-  std::snprintf(buf, sizeof buf, " grid=%dx%dx%d order=%d", g[0], g[1], g[2],
-                p.order > 0 ? p.order : pme_default_order(p.ewald.accuracy));
-  return ewald_description(es::Ewald(third)) + buf;
+  std::snprintf(buf, sizeof buf, " grid=%dx%dx%d order=%d", g[0], g[1], g[2], pme.order());
+  return (pme.splitting() ? ewald_description(*pme.splitting()) : std::string("not set up")) + buf;
 }
 
 void scaling(const Options& opt) {
@@ -257,7 +249,7 @@ void accuracy(const Options& opt) {
         pp.ewald = ep;
         es::ParticleMeshEwald solver(pp);
         s = time_compute(solver, c, field);
-        params = pme_description(pp, solver);
+        params = pme_description(solver);
       }
       const double err = relative_l2_error(field, ref_field);
       csv << method << "," << acc << "," << err << "," << s << "," << params << "\n" << std::flush;

@@ -37,6 +37,11 @@ class ParticleMeshEwald final : public FieldSolver {
   void compute(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) override;
   /// The grid (zero until the first compute() when the cut-off is automatic).
   std::array<int, 3> grid() const { return grid_; }
+  /// The B-spline order in use.
+  int order() const { return params_.order; }
+  /// The Ewald splitting in use (α, r_c, k_max); null until the first compute() when the
+  /// cut-off is automatic.
+  const Ewald* splitting() const { return real_space_ ? &*real_space_ : nullptr; }
 
  private:
   struct Fft;  // FFTW plans and buffers, kept across calls
