@@ -12,26 +12,11 @@ labelled with the safety factor; cases captured at every step size have no error
 right, e_eff against the safety factor.
 """
 import argparse
-import csv
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import log_axes, plt, read, save  # noqa: E402
 
 
-def read(path):
-    """Rows of a benchmark CSV as dicts of strings, and its leading '# machine=...' line."""
-    if not os.path.exists(path):
-        return [], ""
-    with open(path, newline="") as f:
-        lines = f.read().splitlines()
-    header = ""
-    if lines and lines[0].startswith("#"):
-        header = lines[0].lstrip("# ").strip()
-        lines = lines[1:]
-    return list(csv.DictReader(lines)), header
 
 
 def short(header):
@@ -39,23 +24,8 @@ def short(header):
     return header.split(", pair_coeff")[0]
 
 
-def log_axes(ax, xlabel, ylabel, title):
-    """Logarithmic x axis, labels, title, grid and legend of one accuracy panel."""
-    ax.set_xscale("log")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
 
 
-def save(fig, note, fontsize, path):
-    """Writes the figure to path (PNG, 120 dpi) with the machine/commit note at the bottom."""
-    fig.text(0.5, 0.005, note, ha="center", fontsize=fontsize, wrap=True)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    print(f"wrote {path}")
 
 
 def plot_cake(out):

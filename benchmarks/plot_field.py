@@ -10,46 +10,15 @@ error against the wall time (one line per method, points labelled with the reque
 right, achieved against requested error with the line y = x (points above it missed the request).
 """
 import argparse
-import csv
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import log_axes, plt, read, save  # noqa: E402
 
 
-def read(path):
-    """Rows of a benchmark CSV as dicts of strings, and its leading '# machine=...' line."""
-    if not os.path.exists(path):
-        return [], ""
-    with open(path, newline="") as f:
-        lines = f.read().splitlines()
-    header = ""
-    if lines and lines[0].startswith("#"):
-        header = lines[0].lstrip("# ").strip()
-        lines = lines[1:]
-    return list(csv.DictReader(lines)), header
 
 
-def log_axes(ax, xlabel, ylabel, title):
-    """Logarithmic axes, labels, title, grid and legend of one panel."""
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
 
 
-def save(fig, note, fontsize, path):
-    """Writes the figure to path (PNG, 120 dpi) with the machine/commit note at the bottom."""
-    fig.text(0.5, 0.005, note, ha="center", fontsize=fontsize, wrap=True)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    print(f"wrote {path}")
 
 
 LABELS = {"direct": "direct sum (open)", "pme": "PME (periodic, 1e-6)"}
@@ -76,7 +45,7 @@ def plot_scaling(out):
         ax.plot([ns[0], ns[-1]], [t0, t0 * (ns[-1] / ns[0]) ** power], color="0.6",
                 linestyle=style, label=f"~ N^{power}")
     log_axes(ax, "N (charges)", "wall time of one field evaluation, s",
-             "Electrostatic field: cost against N")
+             "Electrostatic field: cost against N", log_y=True)
     save(fig, header, 5.5, os.path.join(out, "field_scaling.png"))
 
 
@@ -103,9 +72,9 @@ def plot_accuracy(out):
     hi = max(max(float(r["requested_accuracy"]), float(r["achieved_error"])) for r in rows)
     bx.plot([lo, hi], [lo, hi], color="0.5", linestyle="--", label="achieved = requested")
     log_axes(ax, "wall time of one field evaluation, s", "relative L2 error of E",
-             "Price of accuracy (labels: requested accuracy)")
+             "Price of accuracy (labels: requested accuracy)", log_y=True)
     log_axes(bx, "requested accuracy", "achieved relative L2 error of E",
-             "Achieved against requested (above the line: missed)")
+             "Achieved against requested (above the line: missed)", log_y=True)
     save(fig, header, 5.5, os.path.join(out, "field_accuracy.png"))
 
 
