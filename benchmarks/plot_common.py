@@ -1,4 +1,5 @@
 """Helpers shared by the benchmark plot scripts: reading benchmark CSVs, axes, saving."""
+import argparse
 import csv
 import os
 
@@ -40,3 +41,13 @@ def save(fig, note, fontsize, path, bottom=0.04):
     fig.savefig(path, dpi=120)
     plt.close(fig)
     print(f"wrote {path}")
+
+
+def main(description, *plots):
+    """Command line of a plot script: --out DIR (default benchmarks/results), then each plot."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("--out", default=os.path.join(here, "results"))
+    args = ap.parse_args()
+    for plot in plots:
+        plot(args.out)

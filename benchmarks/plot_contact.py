@@ -11,9 +11,9 @@ error of the effective restitution against the wall time of one impact (one line
 labelled with the safety factor; cases captured at every step size have no error to show);
 right, e_eff against the safety factor.
 """
-import argparse
 import os
 
+import plot_common  # noqa: E402
 from plot_common import log_axes, plt, read, save  # noqa: E402
 
 
@@ -112,14 +112,5 @@ def plot_accuracy(out):
     save(fig, header, 6, os.path.join(out, "restitution_accuracy.png"))
 
 
-def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default=os.path.join(here, "results"))
-    args = ap.parse_args()
-    plot_cake(args.out)
-    plot_accuracy(args.out)
-
-
 if __name__ == "__main__":
-    main()
+    plot_common.main(__doc__.splitlines()[0], plot_cake, plot_accuracy)

@@ -9,9 +9,9 @@ Reads DIR/field_accuracy.csv; writes DIR/field_accuracy.png: left, the achieved 
 error against the wall time (one line per method, points labelled with the requested accuracy);
 right, achieved against requested error with the line y = x (points above it missed the request).
 """
-import argparse
 import os
 
+import plot_common  # noqa: E402
 from plot_common import log_axes, plt, read, save  # noqa: E402
 
 
@@ -78,14 +78,5 @@ def plot_accuracy(out):
     save(fig, header, 5.5, os.path.join(out, "field_accuracy.png"))
 
 
-def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default=os.path.join(here, "results"))
-    args = ap.parse_args()
-    plot_scaling(args.out)
-    plot_accuracy(args.out)
-
-
 if __name__ == "__main__":
-    main()
+    plot_common.main(__doc__.splitlines()[0], plot_scaling, plot_accuracy)

@@ -191,15 +191,22 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
       if (overlap < -0.5 * r[i]) continue;  // far from this wall (δ_C is a small fraction of r)
       const std::uint64_t key = id[i] * max_walls + wi;
       auto it = wall_state_.find(key);
-      const ContactConstants cw = contact_constants(
-          combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), laws);
-      if (!in_contact(overlap, it != wall_state_.end(), cw)) {
-        if (it != wall_state_.end()) wall_state_.erase(it);
+      if (it == wall_state_.end()) {
+        if (overlap < 0.0) continue;  // no contact forms before the surfaces touch
+        it = wall_state_.emplace(key, WallContact{}).first;
+      }
+      WallContact& contact = it->second;
+      if (!contact.constants_ready) {  // once per contact: the particle and the wall do not change
+        contact.constants = contact_constants(
+            combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), laws);
+        contact.constants_ready = true;
+      }
+      if (!in_contact(overlap, true, contact.constants)) {  // the neck broke
+        wall_state_.erase(it);
         continue;
       }
-      if (it == wall_state_.end()) it = wall_state_.emplace(key, ContactState{}).first;
       const ContactKinematics kin{p.normal, overlap, v[i], w[i], Vec3::Zero(), r[i], 0.0};
-      const ContactResult res = evaluate_contact(cw, laws, kin, it->second, dt);
+      const ContactResult res = evaluate_contact(contact.constants, laws, kin, contact.state, dt);
       sink.force[i] += res.force;
       sink.torque[i] += res.torque_i;
     }
@@ -217,7 +224,8 @@ void ContactEffect::save_state(BinaryWriter& out) const {
   out.write_array(std::span<const PairKey>(keys));
   out.write_array(std::span<const ContactState>(states));
   // Wall contacts in key order, so that the file does not depend on the hash map's layout.
-  std::vector<std::pair<std::uint64_t, ContactState>> walls(wall_state_.begin(), wall_state_.end());
+  std::vector<std::pair<std::uint64_t, ContactState>> walls;
+  for (const auto& [key, contact] : wall_state_) walls.emplace_back(key, contact.state);
   std::sort(walls.begin(), walls.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::uint64_t> wall_keys;
   std::vector<ContactState> wall_states;
@@ -247,7 +255,8 @@ void ContactEffect::load_state(BinaryReader& in) {
   in.read_array(wall_states);
   if (wall_keys.size() != wall_states.size()) throw Error("ContactEffect::load_state: inconsistent wall history");
   wall_state_.clear();
-  for (std::size_t k = 0; k < wall_keys.size(); ++k) wall_state_.emplace(wall_keys[k], wall_states[k]);
+  for (std::size_t k = 0; k < wall_keys.size(); ++k)
+    wall_state_.emplace(wall_keys[k], WallContact{wall_states[k], {}, false});
 }
 
 }  // namespace clog::contact

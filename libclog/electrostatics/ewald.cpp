@@ -60,8 +60,10 @@ void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<
   }
   if (use_cells) {
     const std::size_t cells = std::size_t(ncell[0]) * ncell[1] * ncell[2];
-    std::vector<std::uint32_t> cell_of(n), order(n);
-    std::vector<std::uint32_t> start(cells + 1, 0);
+    auto& [cell_of, order, start, fill] = scratch_;  // reused across calls: no allocation once grown
+    cell_of.resize(n);
+    order.resize(n);
+    start.assign(cells + 1, 0);
     auto coordinate = [&](double x, int a) {
       const double u = x / L[a] - std::floor(x / L[a]);  // in [0, 1)
       return std::min(int(u * ncell[a]), ncell[a] - 1);
@@ -73,7 +75,7 @@ void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<
       ++start[cell_of[i] + 1];
     }
     for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    fill.assign(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = std::uint32_t(i);
     parallel_for(n, 64, [&](std::size_t i) {
       const int c0 = int(cell_of[i] % ncell[0]), c1 = int(cell_of[i] / ncell[0] % ncell[1]),

@@ -47,6 +47,8 @@ struct ParticleMeshEwald::Fft {
   std::array<int, 3> K;
   std::vector<std::complex<double>> grid;
   std::vector<double> influence;  // C(m) |b(m)|², the reciprocal-space kernel on the grid
+  std::vector<int> base;          // per charge and axis: grid index of spline weight 0
+  std::vector<double> W, dW;      // per charge and axis: the p spline weights and derivatives
   fftw_plan forward = nullptr, backward = nullptr;
   ~Fft() {
     if (forward) fftw_destroy_plan(forward);
@@ -142,8 +144,12 @@ void ParticleMeshEwald::compute(const ChargeSet& c, std::span<Vec3> field, std::
   const Vec3& L = params_.ewald.box;
   const auto& K = grid_;
   // Spline weights of every charge: base grid index and p weights (and derivatives) per axis.
-  std::vector<int> base(3 * n);
-  std::vector<double> W(3 * n * p), dW(3 * n * p);
+  auto& base = f.base;  // reused across calls
+  auto& W = f.W;
+  auto& dW = f.dW;
+  base.resize(3 * n);
+  W.resize(3 * n * p);
+  dW.resize(3 * n * p);
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) {
       double u = c.position[i][a] / L[a] * K[a];

@@ -7,6 +7,8 @@
 #include <clog/core.hpp>
 #include <clog/electrostatics.hpp>
 
+#include "error_norms.hpp"
+
 using namespace clog;
 using namespace clog::electrostatics;
 using Approx = Catch::Detail::Approx;
@@ -109,16 +111,9 @@ TEST_CASE("smooth PME agrees with classic Ewald within the requested accuracy") 
   for (double accuracy : {1e-4, 1e-6, 1e-8}) {
     ParticleMeshEwald pme({.ewald = {.box = box, .permittivity = unit_eps, .accuracy = accuracy}});
     pme.compute({x, q, {}}, E, phi);
-    double num = 0, den = 0, num_phi = 0, den_phi = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      num += (E[i] - E_ref[i]).squaredNorm();
-      den += E_ref[i].squaredNorm();
-      num_phi += std::pow(phi[i] - phi_ref[i], 2);
-      den_phi += phi_ref[i] * phi_ref[i];
-    }
     INFO("accuracy " << accuracy << ", grid " << pme.grid()[0] << "×" << pme.grid()[1] << "×" << pme.grid()[2]);
-    CHECK(std::sqrt(num / den) <= accuracy);
-    CHECK(std::sqrt(num_phi / den_phi) <= accuracy);
+    CHECK(testing::relative_l2_error(E, E_ref) <= accuracy);
+    CHECK(testing::relative_l2_error(phi, phi_ref) <= accuracy);
   }
 }
 
@@ -137,7 +132,5 @@ TEST_CASE("Ewald's cell-list real space (short cut-off) agrees with the all-pair
   Ewald({.box = Vec3::Constant(6), .permittivity = unit_eps, .accuracy = 1e-12}).compute({x, q, {}}, E_ref, phi_ref);
   Ewald({.box = Vec3::Constant(6), .permittivity = unit_eps, .accuracy = 1e-9, .real_cutoff = 1.5})
       .compute({x, q, {}}, E, phi);
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) num += (E[i] - E_ref[i]).squaredNorm(), den += E_ref[i].squaredNorm();
-  CHECK(std::sqrt(num / den) <= 1e-9);
+  CHECK(testing::relative_l2_error(E, E_ref) <= 1e-9);
 }

@@ -7,18 +7,14 @@
 #include <clog/core.hpp>
 #include <clog/electrostatics.hpp>
 
+#include "error_norms.hpp"
+
 using namespace clog;
 using namespace clog::electrostatics;
 
 namespace {
 
 const double unit_eps = 1.0 / (4.0 * units::pi);
-
-double relative_l2(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) num += (a[i] - b[i]).squaredNorm(), den += b[i].squaredNorm();
-  return std::sqrt(num / den);
-}
 
 // PME against classic Ewald (1e-13) at requested accuracy 1e-6, in a box 2 × 2 × 2.
 double pme_error(const std::vector<Vec3>& x, const std::vector<double>& q) {
@@ -27,7 +23,7 @@ double pme_error(const std::vector<Vec3>& x, const std::vector<double>& q) {
   Ewald({.box = box, .permittivity = unit_eps, .accuracy = 1e-13}).compute({x, q, {}}, E_ref, {});
   ParticleMeshEwald({.ewald = {.box = box, .permittivity = unit_eps, .accuracy = 1e-6}}).compute({x, q, {}}, E, {});
   for (const auto& e : E) REQUIRE(e.allFinite());
-  return relative_l2(E, E_ref);
+  return testing::relative_l2_error(E, E_ref);
 }
 
 }  // namespace

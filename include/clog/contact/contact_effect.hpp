@@ -74,7 +74,12 @@ class ContactEffect final : public Effect {
   std::uint64_t list_build_ = ~std::uint64_t{0};
   std::uint64_t list_layout_ = ~std::uint64_t{0};
   std::unordered_map<PairKey, ContactState, PairKeyHash> carried_;  // remap scratch / restart
-  std::unordered_map<std::uint64_t, ContactState> wall_state_;      // key: id × 64 + wall index
+  struct WallContact {
+    ContactState state;
+    ContactConstants constants;  // derived at the first evaluation of the contact
+    bool constants_ready = false;
+  };
+  std::unordered_map<std::uint64_t, WallContact> wall_state_;  // key: id × 64 + wall index
   std::size_t pair_contacts_ = 0;
   // Per-thread force and torque buffers for Newton's third law under OpenMP (allocated once).
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;

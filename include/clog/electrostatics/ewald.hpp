@@ -4,6 +4,10 @@
 /// Understanding Molecular Simulation, Sec. 12.1), with the uniform neutralising background for
 /// systems with net charge.
 
+#include <array>
+#include <cstdint>
+#include <vector>
+
 #include "clog/electrostatics/field_solver.hpp"
 
 namespace clog::electrostatics {
@@ -43,6 +47,8 @@ class Ewald final : public FieldSolver {
  private:
   EwaldParams params_;
   double alpha_, r_cut_, k_max_;
+  // Cell-list scratch of real_space_sum (cell of each charge, charges by cell, cell starts, fill).
+  mutable std::array<std::vector<std::uint32_t>, 4> scratch_;
 };
 
 }  // namespace clog::electrostatics
