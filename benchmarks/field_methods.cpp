@@ -6,8 +6,9 @@
 /// of edge L = 10 um × N^(1/3) (fixed number density).
 ///   direct    DirectSum, open boundaries, N = 1e3 ... 1e5;
 ///   fmm       FastMultipole at requested accuracy 1e-6 (order from the rule), N = 1e3 ... 1e6;
-///   fmm_p10   FastMultipole with order 10 (measured error ≈ 1e-7 on these sets: the anchors'
-///             accuracy), N = 1e3 ... 1e6;
+///   fmm_p23   FastMultipole with order 23 at the default opening angle 0.65 and accuracy 1e-7
+///             (one Newton step in the near field; measured error ≈ 1e-7 on these sets: the
+///             anchors' accuracy), N = 1e3 ... 1e6;
 ///   pme       ParticleMeshEwald, the cube fully periodic, accuracy 1e-6, N = 1e3 ... 1e5;
 ///   slab_pme  SlabEwald (periodic y, z; open x) with PME, accuracy 1e-6, N = 1e3 ... 1e5;
 /// each at 1 and 2 OpenMP threads. seconds is the median wall time of one compute() (at least 3
@@ -18,7 +19,7 @@
 /// others), would exceed --max-seconds is skipped and said so on stdout.
 ///
 /// Accuracy, open: N = 20000 uniform charges (as above), reference DirectSum; fmm at requested
-/// accuracy 1e-2 ... 1e-10, and fmm_order at orders 2 ... 24 (the knob set directly), 1 thread.
+/// accuracy 1e-2 ... 1e-10, and fmm_order at orders 2 ... 32 (the knob set directly, near field in full precision), 1 thread.
 /// Accuracy, periodic: N = 2000 charges of one sign (q uniform in [0.5, 1.5] fC) at uniform random
 /// positions in the periodic box 4 × 2 × 3 m (elongated; the net charge is neutralised by the
 /// uniform background). Reference: Ewald at accuracy 1e-13. Ewald and PME at 1e-2 ... 1e-10.
@@ -179,7 +180,7 @@ void scaling(const Options& opt) {
   csv << clog::bench::csv_header(clog::bench::join_threads(threads))
       << ", charges uniform in [-1;1] fC in a cube of edge 10 um N^(1/3), direct/fmm: open, pme: "
          "periodic, slab_pme: periodic yz; accuracy="
-      << pme_scaling_accuracy << " (fmm_p10: order 10)\n";
+      << pme_scaling_accuracy << " (fmm_p23: order 23, accuracy 1e-7)\n";
   csv << "method,n,threads,seconds,achieved_error\n";
   csv.precision(6);
   std::printf("%-9s %8s %7s %11s %14s\n", "method", "n", "threads", "seconds", "achieved_error");
@@ -192,7 +193,7 @@ void scaling(const Options& opt) {
   };
   const Method methods[] = {{"direct", direct_sizes, std::size(direct_sizes), true},
                             {"fmm", fmm_sizes, std::size(fmm_sizes), false},
-                            {"fmm_p10", fmm_sizes, std::size(fmm_sizes), false},
+                            {"fmm_p23", fmm_sizes, std::size(fmm_sizes), false},
                             {"pme", pme_sizes, std::size(pme_sizes), false},
                             {"slab_pme", pme_sizes, std::size(pme_sizes), false}};
   std::vector<Vec3> field;
@@ -221,11 +222,11 @@ void scaling(const Options& opt) {
         std::unique_ptr<es::FieldSolver> solver;
         if (name == "direct") {
           solver = std::make_unique<es::DirectSum>(permittivity);
-        } else if (name == "fmm" || name == "fmm_p10") {
+        } else if (name == "fmm" || name == "fmm_p23") {
           es::FmmParams p;
           p.permittivity = permittivity;
           p.accuracy = pme_scaling_accuracy;
-          if (name == "fmm_p10") p.order = 10;
+          if (name == "fmm_p23") p.order = 23, p.accuracy = 1e-7;
           solver = std::make_unique<es::FastMultipole>(p);
         } else if (name == "pme") {
           es::PmeParams p;
@@ -241,7 +242,7 @@ void scaling(const Options& opt) {
           solver = std::make_unique<es::SlabEwald>(p);
         }
         const double s = time_compute(*solver, c, field);
-        const bool open = name == "direct" || name == "fmm" || name == "fmm_p10";
+        const bool open = name == "direct" || name == "fmm" || name == "fmm_p23";
         const double err = open && name != "direct" && t == 1 ? sampled_error(c, field, sampled_targets)
                                                               : std::nan("");
         csv << m.name << "," << n << "," << t << "," << s << "," << err << "\n" << std::flush;
@@ -307,10 +308,11 @@ void accuracy(const Options& opt) {
                   err > fp.accuracy ? "  (above requested)" : "");
       std::fflush(stdout);
     }
-    for (int order = 2; order <= 24; order += 2) {
+    for (int order = 2; order <= 32; order += 2) {
       es::FmmParams fp;
       fp.permittivity = permittivity;
       fp.order = order;
+      fp.accuracy = 1e-12;  // the near field in full precision: the error is the expansions' own
       es::FastMultipole fmm(fp);
       const double s = time_compute(fmm, o, field);
       const double err = relative_l2_error(field, ref);

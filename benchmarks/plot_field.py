@@ -26,7 +26,7 @@ from plot_common import log_axes, plt, read, save  # noqa: E402
 
 
 LABELS = {"direct": "direct sum (open)", "fmm": "FMM (open, requested 1e-6)",
-          "fmm_p10": "FMM order 10 (open, ~1e-7)", "pme": "PME (periodic, 1e-6)",
+          "fmm_p23": "FMM order 23 (open, ~1e-7)", "pme": "PME (periodic, 1e-6)",
           "slab_pme": "slab PME (periodic yz, 1e-6)"}
 ACCURACY_LABELS = {"ewald": "Ewald (xyz)", "pme": "PME (xyz)", "fmm": "FMM (open)",
                    "fmm_order": "FMM, order set (open)", "slab_ewald": "slab Ewald (yz)",
@@ -42,7 +42,7 @@ def plot_scaling(out):
         return
     fig, ax = plt.subplots(figsize=(7, 5))
     series = sorted({(r["method"], int(r["threads"])) for r in rows})
-    colors = {"direct": "tab:blue", "pme": "tab:red", "fmm": "tab:green", "fmm_p10": "tab:olive",
+    colors = {"direct": "tab:blue", "pme": "tab:red", "fmm": "tab:green", "fmm_p23": "tab:olive",
               "slab_pme": "tab:purple"}
     for method, threads in series:
         sel = sorted((r for r in rows if r["method"] == method and int(r["threads"]) == threads),

@@ -45,12 +45,30 @@ void parallel_dynamic(std::size_t n, F&& f) {
 
 constexpr std::ptrdiff_t no_self = std::ptrdiff_t(1) << 60;
 
-/// The order rule p = ⌈ln(accuracy / C) / ln θ⌉ with C = 0.25, or 1.5 for leaves of fewer than
-/// 16 charges (FastMultipole's documentation), clamped to [1, 40].
+/// From this requested accuracy up, the near field between different leaves refines 1/ρ by one
+/// Newton step (relative error ≤ 1.5·2⁻²⁸ ≈ 5.6e-9 in 1/ρ, 1.7e-8 in 1/ρ³: a fifth of the
+/// request) instead of to full precision (≤ 2⁻⁵⁷); see p2p_mutual.
+constexpr double newton_accuracy = 1e-7;
+
+/// The error constant C of the rule accuracy = C θ^p (FastMultipole's documentation): 0.25, or
+/// 1.5 for leaves of fewer than 16 charges.
+double error_constant(int leaf_size) { return leaf_size > 0 && leaf_size < 16 ? 1.5 : 0.25; }
+
+/// The order rule p = ⌈ln(accuracy / C) / ln θ⌉, clamped to [1, 40].
 int order_from_accuracy(double accuracy, double theta, int leaf_size) {
-  const double C = leaf_size > 0 && leaf_size < 16 ? 1.5 : 0.25;
-  const double p = std::ceil(std::log(accuracy / C) / std::log(theta));
+  const double p = std::ceil(std::log(accuracy / error_constant(leaf_size)) / std::log(theta));
   return int(std::clamp(p, 1.0, double(detail::max_expansion_order)));
+}
+
+/// The default opening angle, and the highest order it is used with: finer requests keep p at
+/// this order and shrink θ to (accuracy / C)^{1/p} (benchmarks/README.md, price of accuracy).
+constexpr double default_opening_angle = 0.65;
+constexpr int default_max_order = 30;
+
+double opening_angle_from_accuracy(double accuracy, int leaf_size) {
+  if (order_from_accuracy(accuracy, default_opening_angle, leaf_size) <= default_max_order)
+    return default_opening_angle;
+  return std::pow(accuracy / error_constant(leaf_size), 1.0 / default_max_order);
 }
 
 }  // namespace
@@ -277,7 +295,9 @@ FastMultipole::FastMultipole(const FmmParams& params)
   if (params.leaf_size < 0 || params.leaf_size > 4096)
     throw_out_of_range("FastMultipole", "leaf_size", params.leaf_size, "0 (from the order) or 1 ... 4096");
   require_non_negative("FastMultipole", "reuse_distance", params.reuse_distance);
-  theta_ = params.opening_angle > 0.0 ? params.opening_angle : 0.5;
+  theta_ = params.opening_angle > 0.0 ? params.opening_angle
+           : params.order > 0           ? default_opening_angle
+                                        : opening_angle_from_accuracy(params.accuracy, params.leaf_size);
   order_ = params.order > 0 ? params.order : order_from_accuracy(params.accuracy, theta_, params.leaf_size);
   leaf_size_ = params.leaf_size > 0 ? params.leaf_size : std::clamp(2 * order_ * order_, 64, 512);
   tree_ = std::make_unique<Tree>();
@@ -331,8 +351,8 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     t.q[s] = c.charge[i];
     t.r[s] = spheres ? c.radius[i] * t.inv_size : 0.0;
   }
-  t.m_re.assign(n_cells * ne, 0.0), t.m_im.assign(n_cells * ne, 0.0);
-  t.l_re.assign(n_cells * ne, 0.0), t.l_im.assign(n_cells * ne, 0.0);
+  // (each cell's expansions are zeroed by the thread that first writes them, not here)
+  for (auto* v : {&t.m_re, &t.m_im, &t.l_re, &t.l_im}) v->resize(n_cells * ne);
 
   // 3. Upward pass: P2M in the leaves, M2M level by level from the finest.
   const std::size_t levels = t.level_begin.size() - 1;
@@ -342,16 +362,20 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
       const Cell& cell = t.cells[lo + k];
       double* mr = &t.m_re[(lo + k) * ne];
       double* mi = &t.m_im[(lo + k) * ne];
+      std::fill_n(mr, ne, 0.0), std::fill_n(mi, ne, 0.0);
       if (cell.leaf()) {
         detail::p2m(&t.x[cell.begin], &t.y[cell.begin], &t.z[cell.begin], &t.q[cell.begin],
                     cell.end - cell.begin, cell.center, p, mr, mi);
       } else {
-        for (std::uint32_t ch = cell.child; ch < cell.child + cell.children; ++ch) {
-          const Cell& child = t.cells[ch];
-          const double shift[3] = {child.center[0] - cell.center[0], child.center[1] - cell.center[1],
-                                   child.center[2] - cell.center[2]};
-          detail::m2m(&t.m_re[ch * ne], &t.m_im[ch * ne], shift, p, mr, mi);
+        const double* child_re[8];
+        const double* child_im[8];
+        double shift[8][3];
+        for (int w = 0; w < cell.children; ++w) {
+          const std::uint32_t ch = cell.child + std::uint32_t(w);
+          child_re[w] = &t.m_re[ch * ne], child_im[w] = &t.m_im[ch * ne];
+          for (int a = 0; a < 3; ++a) shift[w][a] = t.cells[ch].center[a] - cell.center[a];
         }
+        detail::m2m(child_re, child_im, shift, cell.children, p, mr, mi);
       }
       detail::fill_negative(p, mr, mi);
     });
@@ -366,6 +390,7 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     const double* src_re[W];
     const double* src_im[W];
     double d[W][3];
+    std::fill_n(&t.l_re[a * ne], ne, 0.0), std::fill_n(&t.l_im[a * ne], ne, 0.0);
     for (std::uint32_t k0 = t.m2l_begin[a]; k0 < t.m2l_begin[a + 1]; k0 += W) {
       const int count = int(std::min<std::uint32_t>(W, t.m2l_begin[a + 1] - k0));
       for (int w = 0; w < count; ++w) {
@@ -381,20 +406,24 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
 
   lap(stats_.seconds_m2l);
 
-  // 5. Downward pass: L2L level by level from the root.
+  // 5. Downward pass, level by level from the root: a cell's local expansion is complete (its
+  // own M2L and its parent's L2L), so it is pushed to its children.
   for (std::size_t lev = 0; lev < levels; ++lev) {
     const std::uint32_t lo = t.level_begin[lev], hi = t.level_begin[lev + 1];
     parallel_dynamic(hi - lo, [&](std::size_t k) {
       const std::size_t ci = lo + k;
       const Cell& cell = t.cells[ci];
-      if (ci > 0) {
-        const Cell& parent = t.cells[cell.parent];
-        const double shift[3] = {cell.center[0] - parent.center[0], cell.center[1] - parent.center[1],
-                                 cell.center[2] - parent.center[2]};
-        detail::l2l(&t.l_re[cell.parent * ne], &t.l_im[cell.parent * ne], shift, p,
-                    &t.l_re[ci * ne], &t.l_im[ci * ne]);
-      }
       detail::fill_negative(p, &t.l_re[ci * ne], &t.l_im[ci * ne]);
+      if (cell.leaf()) return;
+      double* child_re[8];
+      double* child_im[8];
+      double shift[8][3];
+      for (int w = 0; w < cell.children; ++w) {
+        const std::uint32_t ch = cell.child + std::uint32_t(w);
+        child_re[w] = &t.l_re[ch * ne], child_im[w] = &t.l_im[ch * ne];
+        for (int a = 0; a < 3; ++a) shift[w][a] = t.cells[ch].center[a] - cell.center[a];
+      }
+      detail::l2l(&t.l_re[ci * ne], &t.l_im[ci * ne], shift, cell.children, p, child_re, child_im);
     });
   }
 
@@ -413,14 +442,19 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
                 &t.ex[b0], &t.ey[b0], &t.ez[b0], &t.phi[b0]);
   });
   lap(stats_.seconds_l2p);
+  // Thread 0 adds to the L2P sums directly, the others to their own buffers, summed after.
   const int threads = thread_count(t.near_pairs.size(), 16);
-  t.thread_sums.assign(std::size_t(threads) * 4 * n, 0.0);
+  t.thread_sums.assign(std::size_t(threads - 1) * 4 * n, 0.0);
+  const bool newton = params_.accuracy >= newton_accuracy;
   parallel_region(threads, [&](int th, int nth) {
     const double total = t.near_cost.back();
     const auto first = std::size_t(std::lower_bound(t.near_cost.begin(), t.near_cost.end() - 1, total * th / nth) - t.near_cost.begin());
     const auto last = std::size_t(std::lower_bound(t.near_cost.begin(), t.near_cost.end() - 1, total * (th + 1) / nth) - t.near_cost.begin());
-    double* sums = &t.thread_sums[std::size_t(th) * 4 * n];
-    double *sx = sums, *sy = sums + n, *sz = sums + 2 * n, *sp = sums + 3 * n;
+    double* sums = th == 0 ? nullptr : &t.thread_sums[std::size_t(th - 1) * 4 * n];
+    double* sx = th == 0 ? t.ex.data() : sums;
+    double* sy = th == 0 ? t.ey.data() : sums + n;
+    double* sz = th == 0 ? t.ez.data() : sums + 2 * n;
+    double* sp = th == 0 ? t.phi.data() : sums + 3 * n;
     for (std::size_t k = first; k < (th + 1 == nth ? t.near_pairs.size() : last); ++k) {
       const auto [a, b] = t.near_pairs[k];
       const Cell& A = t.cells[a];
@@ -433,11 +467,11 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
         detail::p2p(targets, A.end - A.begin, sources, B.end - B.begin, 0);
       else
         detail::p2p_mutual(targets, &t.q[a0], A.end - A.begin, sources,
-                           {sx + s0, sy + s0, sz + s0, sp + s0}, B.end - B.begin);
+                           {sx + s0, sy + s0, sz + s0, sp + s0}, B.end - B.begin, newton);
     }
   });
-  for (int th = 0; th < threads; ++th) {
-    const double* sums = &t.thread_sums[std::size_t(th) * 4 * n];
+  for (int th = 1; th < threads; ++th) {
+    const double* sums = &t.thread_sums[std::size_t(th - 1) * 4 * n];
     for (std::size_t s = 0; s < n; ++s) {
       t.ex[s] += sums[s], t.ey[s] += sums[n + s], t.ez[s] += sums[2 * n + s], t.phi[s] += sums[3 * n + s];
     }

@@ -9,6 +9,14 @@
 #define CLOG_M2L_AVX512 1
 #endif
 
+// Function multiversioning: the library is built for the baseline ISA; the lane loops below are
+// compiled also for AVX2 and AVX-512 and the best one is picked at load time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define CLOG_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define CLOG_SIMD_CLONES
+#endif
+
 namespace clog::electrostatics::detail {
 
 namespace {
@@ -25,83 +33,212 @@ void fill_negative(int p, double* re, double* im) {
     }
 }
 
-void regular_harmonics(double x, double y, double z, int p, double* re, double* im) {
-  const double r2 = x * x + y * y + z * z;
-  re[0] = 1.0, im[0] = 0.0;
+namespace {
+/// Eight points at once (the lanes of one AVX-512 vector): their regular harmonics R_n^m for
+/// m ≥ 0 in lane-minor layout, re[at(n, m) · lanes + w], each multiplied by scale[w]
+/// (R_0^0 = scale), by the recurrences of Helgaker et al. Eq. 9.13.78–80.
+constexpr int lanes = 8;
+[[gnu::always_inline]] inline void regular_harmonics_lanes(const double* x, const double* y, const double* z, const double* scale,
+                             int p, double* re, double* im) {
+  constexpr int W = lanes;
+  double r2[W];
+#pragma omp simd
+  for (int w = 0; w < W; ++w) r2[w] = x[w] * x[w] + y[w] * y[w] + z[w] * z[w], re[w] = scale[w], im[w] = 0.0;
   for (int m = 0; m <= p; ++m) {
     if (m > 0) {  // R_m^m = −(x + iy)/(2m) R_{m−1}^{m−1}
-      const double pr = re[at(m - 1, m - 1)], pi = im[at(m - 1, m - 1)], f = -1.0 / (2.0 * m);
-      re[at(m, m)] = f * (x * pr - y * pi);
-      im[at(m, m)] = f * (x * pi + y * pr);
+      const double* pr = re + at(m - 1, m - 1) * W;
+      const double* pi = im + at(m - 1, m - 1) * W;
+      double* qr = re + at(m, m) * W;
+      double* qi = im + at(m, m) * W;
+      const double f = -1.0 / (2.0 * m);
+#pragma omp simd
+      for (int w = 0; w < W; ++w) qr[w] = f * (x[w] * pr[w] - y[w] * pi[w]), qi[w] = f * (x[w] * pi[w] + y[w] * pr[w]);
     }
     if (m + 1 <= p) {  // R_{m+1}^m = z R_m^m
-      re[at(m + 1, m)] = z * re[at(m, m)];
-      im[at(m + 1, m)] = z * im[at(m, m)];
+      const double* pr = re + at(m, m) * W;
+      const double* pi = im + at(m, m) * W;
+      double* qr = re + at(m + 1, m) * W;
+      double* qi = im + at(m + 1, m) * W;
+#pragma omp simd
+      for (int w = 0; w < W; ++w) qr[w] = z[w] * pr[w], qi[w] = z[w] * pi[w];
     }
     for (int n = m + 2; n <= p; ++n) {  // R_n^m = ((2n−1) z R_{n−1}^m − r² R_{n−2}^m)/((n+m)(n−m))
-      const double f = 1.0 / (double(n + m) * double(n - m));
-      re[at(n, m)] = f * ((2 * n - 1) * z * re[at(n - 1, m)] - r2 * re[at(n - 2, m)]);
-      im[at(n, m)] = f * ((2 * n - 1) * z * im[at(n - 1, m)] - r2 * im[at(n - 2, m)]);
+      const double f = 1.0 / (double(n + m) * double(n - m)), a = (2 * n - 1) * f;
+      const double* p1r = re + at(n - 1, m) * W;
+      const double* p1i = im + at(n - 1, m) * W;
+      const double* p2r = re + at(n - 2, m) * W;
+      const double* p2i = im + at(n - 2, m) * W;
+      double* qr = re + at(n, m) * W;
+      double* qi = im + at(n, m) * W;
+#pragma omp simd
+      for (int w = 0; w < W; ++w) {
+        qr[w] = a * z[w] * p1r[w] - f * r2[w] * p2r[w];
+        qi[w] = a * z[w] * p1i[w] - f * r2[w] * p2i[w];
+      }
     }
   }
-  fill_negative(p, re, im);
 }
 
-void irregular_harmonics(double x, double y, double z, int p, double* re, double* im) {
-  const double r2 = x * x + y * y + z * z, inv_r2 = 1.0 / r2;
-  re[0] = std::sqrt(inv_r2), im[0] = 0.0;
-  for (int m = 0; m <= p; ++m) {
-    if (m > 0) {  // I_m^m = −(2m−1)(x + iy)/r² I_{m−1}^{m−1}
-      const double pr = re[at(m - 1, m - 1)], pi = im[at(m - 1, m - 1)], f = -(2 * m - 1) * inv_r2;
-      re[at(m, m)] = f * (x * pr - y * pi);
-      im[at(m, m)] = f * (x * pi + y * pr);
-    }
-    if (m + 1 <= p) {  // I_{m+1}^m = (2m+1) z/r² I_m^m
-      const double f = (2 * m + 1) * z * inv_r2;
-      re[at(m + 1, m)] = f * re[at(m, m)];
-      im[at(m + 1, m)] = f * im[at(m, m)];
-    }
-    for (int n = m + 2; n <= p; ++n) {  // I_n^m = ((2n−1) z I_{n−1}^m − ((n−1)²−m²) I_{n−2}^m)/r²
-      const double a = (2 * n - 1) * z, b = double((n - 1) * (n - 1) - m * m);
-      re[at(n, m)] = inv_r2 * (a * re[at(n - 1, m)] - b * re[at(n - 2, m)]);
-      im[at(n, m)] = inv_r2 * (a * im[at(n - 1, m)] - b * im[at(n - 2, m)]);
+/// Loads up to eight points relative to c into lanes (idle lanes: the centre itself, scale 0).
+[[gnu::always_inline]] inline int load_lanes(const double* x, const double* y, const double* z, const double* q, std::size_t j0,
+               std::size_t n, const double* c, double* lx, double* ly, double* lz, double* lq) {
+  const int count = int(std::min<std::size_t>(lanes, n - j0));
+  for (int w = 0; w < lanes; ++w) {
+    const bool on = w < count;
+    lx[w] = on ? x[j0 + w] - c[0] : 0.0, ly[w] = on ? y[j0 + w] - c[1] : 0.0;
+    lz[w] = on ? z[j0 + w] - c[2] : 0.0, lq[w] = on ? (q ? q[j0 + w] : 1.0) : 0.0;
+  }
+  return count;
+}
+
+/// One column m of the regular harmonics for eight points: given R_m^m in (dr, di), writes R_n^m
+/// for n = m … p to (re, im)[(n − m) · lanes + w] (the recurrences of regular_harmonics_lanes), and
+/// steps (dr, di) on to R_{m+1}^{m+1}. The column-by-column order keeps the working set in L1.
+[[gnu::always_inline]] inline void regular_column_lanes(const double* x, const double* y, const double* z,
+                                                        const double* r2, int m, int p, double* dr,
+                                                        double* di, double* re, double* im) {
+  constexpr int W = lanes;
+#pragma omp simd
+  for (int w = 0; w < W; ++w) re[w] = dr[w], im[w] = di[w];
+  if (m + 1 <= p) {
+#pragma omp simd
+    for (int w = 0; w < W; ++w) re[W + w] = z[w] * dr[w], im[W + w] = z[w] * di[w];
+  }
+  for (int n = m + 2; n <= p; ++n) {  // R_n^m = ((2n−1) z R_{n−1}^m − r² R_{n−2}^m)/((n+m)(n−m))
+    const double f = 1.0 / (double(n + m) * double(n - m)), a = (2 * n - 1) * f;
+    double* q_re = re + (n - m) * W;
+    double* q_im = im + (n - m) * W;
+#pragma omp simd
+    for (int w = 0; w < W; ++w) {
+      q_re[w] = a * z[w] * q_re[w - W] - f * r2[w] * q_re[w - 2 * W];
+      q_im[w] = a * z[w] * q_im[w - W] - f * r2[w] * q_im[w - 2 * W];
     }
   }
-  fill_negative(p, re, im);
+  const double f = -1.0 / (2.0 * (m + 1));  // R_{m+1}^{m+1} = −(x + iy)/(2m + 2) R_m^m
+#pragma omp simd
+  for (int w = 0; w < W; ++w) {
+    const double r = dr[w], i = di[w];
+    dr[w] = f * (x[w] * r - y[w] * i), di[w] = f * (x[w] * i + y[w] * r);
+  }
 }
 
+/// Per-thread lane buffers for M2M and L2L, grown once.
+double* lane_scratch(int p, int arrays) {
+  thread_local std::vector<double> buffer;
+  const std::size_t size = std::size_t(arrays) * expansion_size(p) * lanes;
+  if (buffer.size() < size) buffer.resize(size);
+  return buffer.data();
+}
+}  // namespace
+
+// Column by column (m), eight charges per pass: M_n^m += Σ_j q_j conj(R_n^m(y_j − c)), the lanes
+// of each column summed at its end. The charges' running R_m^m (scaled by q) are kept per charge.
+CLOG_SIMD_CLONES
 void p2m(const double* x, const double* y, const double* z, const double* q, std::size_t n,
          const double* c, int p, double* m_re, double* m_im) {
-  double rr[scratch], ri[scratch];
-  for (std::size_t j = 0; j < n; ++j) {
-    regular_harmonics(x[j] - c[0], y[j] - c[1], z[j] - c[2], p, rr, ri);
-    for (int k = 0; k <= p; ++k)
-      for (int l = 0; l <= k; ++l) {
-        m_re[at(k, l)] += q[j] * rr[at(k, l)];
-        m_im[at(k, l)] -= q[j] * ri[at(k, l)];
-      }
+  constexpr int W = lanes;
+  const std::size_t groups = (n + W - 1) / W, col = std::size_t(p + 1) * W;
+  thread_local std::vector<double> buffer;
+  const std::size_t size = 6 * groups * W + 2 * col + 2 * col;
+  if (buffer.size() < size) buffer.resize(size);
+  double* px = buffer.data();
+  double* py = px + groups * W;
+  double* pz = py + groups * W;
+  double* pr2 = pz + groups * W;
+  double* dr = pr2 + groups * W;  // R_m^m of each charge
+  double* di = dr + groups * W;
+  double* cr = di + groups * W;  // one column of R, then its lane sums
+  double* ci = cr + col;
+  double* sr = ci + col;
+  double* si = sr + col;
+  for (std::size_t g = 0; g < groups; ++g)
+    load_lanes(x, y, z, q, g * W, n, c, px + g * W, py + g * W, pz + g * W, dr + g * W);
+  for (std::size_t k = 0; k < groups * W; ++k)
+    pr2[k] = px[k] * px[k] + py[k] * py[k] + pz[k] * pz[k], di[k] = 0.0;
+  for (int m = 0; m <= p; ++m) {
+    const std::size_t rows = std::size_t(p + 1 - m) * W;
+    std::fill(sr, sr + rows, 0.0);
+    std::fill(si, si + rows, 0.0);
+    for (std::size_t g = 0; g < groups; ++g) {
+      const std::size_t o = g * W;
+      regular_column_lanes(px + o, py + o, pz + o, pr2 + o, m, p, dr + o, di + o, cr, ci);
+#pragma omp simd
+      for (std::size_t t = 0; t < rows; ++t) sr[t] += cr[t], si[t] += ci[t];
+    }
+    for (int k = m; k <= p; ++k) {
+      double a = 0.0, b = 0.0;
+      for (int w = 0; w < W; ++w) a += sr[(k - m) * W + w], b += si[(k - m) * W + w];
+      m_re[at(k, m)] += a;
+      m_im[at(k, m)] -= b;
+    }
   }
 }
 
-void m2m(const double* c_re, const double* c_im, const double* shift, int p, double* p_re,
-         double* p_im) {
-  double rr[scratch], ri[scratch];
-  regular_harmonics(shift[0], shift[1], shift[2], p, rr, ri);
+namespace {
+/// Fills the m < 0 entries of lane-minor coefficients from X_n^{−m} = (−1)^m conj(X_n^m).
+[[gnu::always_inline]] inline void fill_negative_lanes(int p, double* re, double* im) {
+  constexpr int W = lanes;
+  for (int n = 1; n <= p; ++n)
+    for (int m = 1; m <= n; ++m) {
+      const double sign = (m & 1) ? -1.0 : 1.0;
+      const double* pr = re + at(n, m) * W;
+      const double* pi = im + at(n, m) * W;
+      double* qr = re + at(n, -m) * W;
+      double* qi = im + at(n, -m) * W;
+#pragma omp simd
+      for (int w = 0; w < W; ++w) qr[w] = sign * pr[w], qi[w] = -sign * pi[w];
+    }
+}
+
+/// R(shift_w) for all n ≤ p, m (lane-minor; idle lanes w ≥ count get a zero shift).
+[[gnu::always_inline]] inline void shift_harmonics_lanes(const double (*shift)[3], int count, int p,
+                                                         double* rr, double* ri) {
+  double x[lanes], y[lanes], z[lanes], one[lanes];
+  for (int w = 0; w < lanes; ++w) {
+    const bool on = w < count;
+    x[w] = on ? shift[w][0] : 0.0, y[w] = on ? shift[w][1] : 0.0, z[w] = on ? shift[w][2] : 0.0;
+    one[w] = 1.0;
+  }
+  regular_harmonics_lanes(x, y, z, one, p, rr, ri);
+  fill_negative_lanes(p, rr, ri);
+}
+}  // namespace
+
+// The children in lanes: M'_n^m += Σ_w Σ_{k,l} M_k^l(w) conj(R_{n−k}^{m−l}(shift_w)).
+CLOG_SIMD_CLONES
+void m2m(const double* const* child_re, const double* const* child_im, const double (*shift)[3],
+         int count, int p, double* p_re, double* p_im) {
+  constexpr int W = lanes;
+  const std::size_t ne = expansion_size(p);
+  double* rr = lane_scratch(p, 4);
+  double* ri = rr + ne * W;
+  double* mr = ri + ne * W;
+  double* mi = mr + ne * W;
+  shift_harmonics_lanes(shift, count, p, rr, ri);
+  for (int w = 0; w < W; ++w)
+    for (std::size_t c = 0; c < ne; ++c) {
+      mr[c * W + w] = w < count ? child_re[w][c] : 0.0;
+      mi[c * W + w] = w < count ? child_im[w][c] : 0.0;
+    }
   for (int n = 0; n <= p; ++n)
     for (int m = 0; m <= n; ++m) {
-      double sr = 0.0, si = 0.0;
+      double sr[W] = {}, si[W] = {};
       for (int k = 0; k <= n; ++k) {
         const int j = n - k;
         const int l_lo = std::max(-k, m - j), l_hi = std::min(k, m + j);
         for (int l = l_lo; l <= l_hi; ++l) {  // M_k^l conj(R_j^{m−l})
-          const double ar = c_re[at(k, l)], ai = c_im[at(k, l)];
-          const double br = rr[at(j, m - l)], bi = ri[at(j, m - l)];
-          sr += ar * br + ai * bi;
-          si += ai * br - ar * bi;
+          const double* ar = mr + at(k, l) * W;
+          const double* ai = mi + at(k, l) * W;
+          const double* br = rr + at(j, m - l) * W;
+          const double* bi = ri + at(j, m - l) * W;
+#pragma omp simd
+          for (int w = 0; w < W; ++w) sr[w] += ar[w] * br[w] + ai[w] * bi[w], si[w] += ai[w] * br[w] - ar[w] * bi[w];
         }
       }
-      p_re[at(n, m)] += sr;
-      p_im[at(n, m)] += si;
+      double tr = 0.0, ti = 0.0;
+      for (int w = 0; w < W; ++w) tr += sr[w], ti += si[w];
+      p_re[at(n, m)] += tr;
+      p_im[at(n, m)] += ti;
     }
 }
 
@@ -159,13 +296,6 @@ bool m2l_have_avx512() {
 }
 #endif
 
-// Function multiversioning: the library is built for the baseline ISA; the lane loops below are
-// compiled also for AVX2 and AVX-512 and the best one is picked at load time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define CLOG_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CLOG_SIMD_CLONES
-#endif
 
 CLOG_SIMD_CLONES
 void m2l_batch(const double* const* src_re, const double* const* src_im, const double (*d)[3],
@@ -190,7 +320,9 @@ void m2l_batch(const double* const* src_re, const double* const* src_im, const d
       mr[c * W + w] = w < count ? src_re[w][c] : 0.0;
       mi[c * W + w] = w < count ? src_im[w][c] : 0.0;
     }
-  // irregular harmonics, lane by lane in step (the recurrences of irregular_harmonics)
+  // irregular harmonics, lane by lane in step (Helgaker et al. Eq. 9.13.81–83): I_0^0 = 1/r,
+  // I_m^m = −(2m−1)(x + iy)/r² I_{m−1}^{m−1}, I_{m+1}^m = (2m+1) z/r² I_m^m,
+  // I_n^m = ((2n−1) z I_{n−1}^m − ((n−1)² − m²) I_{n−2}^m)/r²
 #pragma omp simd
   for (int w = 0; w < W; ++w) ir[w] = std::sqrt(inv_r2[w]), ii[w] = 0.0;
   for (int m = 0; m <= p; ++m) {
@@ -290,51 +422,95 @@ void m2l_batch(const double* const* src_re, const double* const* src_im, const d
   }
 }
 
-void l2l(const double* p_re, const double* p_im, const double* shift, int p, double* c_re,
-         double* c_im) {
-  double rr[scratch], ri[scratch];
-  regular_harmonics(shift[0], shift[1], shift[2], p, rr, ri);
+// The children in lanes: L'_j^s(w) += Σ_{k ≥ j, l} L_k^l conj(R_{k−j}^{l−s}(shift_w)).
+CLOG_SIMD_CLONES
+void l2l(const double* p_re, const double* p_im, const double (*shift)[3], int count, int p,
+         double* const* child_re, double* const* child_im) {
+  constexpr int W = lanes;
+  const std::size_t ne = expansion_size(p);
+  double* rr = lane_scratch(p, 2);
+  double* ri = rr + ne * W;
+  shift_harmonics_lanes(shift, count, p, rr, ri);
   for (int j = 0; j <= p; ++j)
     for (int s = 0; s <= j; ++s) {
-      double sr = 0.0, si = 0.0;
+      double sr[W] = {}, si[W] = {};
       for (int k = j; k <= p; ++k) {
         const int d = k - j;
         const int l_lo = std::max(-k, s - d), l_hi = std::min(k, s + d);
         for (int l = l_lo; l <= l_hi; ++l) {  // L_k^l conj(R_{k−j}^{l−s})
           const double ar = p_re[at(k, l)], ai = p_im[at(k, l)];
-          const double br = rr[at(d, l - s)], bi = ri[at(d, l - s)];
-          sr += ar * br + ai * bi;
-          si += ai * br - ar * bi;
+          const double* br = rr + at(d, l - s) * W;
+          const double* bi = ri + at(d, l - s) * W;
+#pragma omp simd
+          for (int w = 0; w < W; ++w) sr[w] += ar * br[w] + ai * bi[w], si[w] += ai * br[w] - ar * bi[w];
         }
       }
-      c_re[at(j, s)] += sr;
-      c_im[at(j, s)] += si;
+      for (int w = 0; w < count; ++w) child_re[w][at(j, s)] += sr[w], child_im[w][at(j, s)] += si[w];
     }
 }
 
+// Eight targets per pass (lanes), the m < 0 terms folded onto m > 0 by X_n^{−m} = (−1)^m conj(X_n^m):
+//   φ = Σ_k Σ_{l ≥ 0} w_l Re(L_k^l conj(R_k^l)),  w_0 = 1, w_{l>0} = 2,
+//   L'_1^0 = Σ_k Σ_{0 ≤ l ≤ k−1} w_l Re(L_k^l conj(R_{k−1}^l)),
+//   L'_1^1 = Σ_k [Σ_{1 ≤ l ≤ k} L_k^l conj(R_{k−1}^{l−1}) − Σ_{0 ≤ l ≤ k−2} conj(L_k^l) R_{k−1}^{l+1}].
+// The harmonics are made column by column (l), three columns (l − 1, l, l + 1) at a time.
+CLOG_SIMD_CLONES
 void l2p(const double* l_re, const double* l_im, const double* c, int p, const double* x,
          const double* y, const double* z, std::size_t n, double* ex, double* ey, double* ez,
          double* phi) {
-  double rr[scratch], ri[scratch];
-  for (std::size_t i = 0; i < n; ++i) {
-    regular_harmonics(x[i] - c[0], y[i] - c[1], z[i] - c[2], p, rr, ri);
-    double ph = 0.0, g0 = 0.0, g1r = 0.0, g1i = 0.0;
-    for (int k = 0; k <= p; ++k)
-      for (int l = -k; l <= k; ++l) {
+  constexpr int W = lanes;
+  const std::size_t col = std::size_t(p + 2) * W;
+  thread_local std::vector<double> buffer;
+  if (buffer.size() < 6 * col) buffer.resize(6 * col);
+  // column l holds R_k^l at [(k − l) W + w]; prev = l − 1, cur = l, next = l + 1
+  double* prev_re = buffer.data();
+  double* prev_im = prev_re + col;
+  double* cur_re = prev_im + col;
+  double* cur_im = cur_re + col;
+  double* next_re = cur_im + col;
+  double* next_im = next_re + col;
+  double lx[W], ly[W], lz[W], one[W], r2[W], dr[W], di[W];
+  for (std::size_t i0 = 0; i0 < n; i0 += W) {
+    const int count = load_lanes(x, y, z, nullptr, i0, n, c, lx, ly, lz, one);
+#pragma omp simd
+    for (int w = 0; w < W; ++w) r2[w] = lx[w] * lx[w] + ly[w] * ly[w] + lz[w] * lz[w], dr[w] = 1.0, di[w] = 0.0;
+    double ph[W] = {}, g0[W] = {}, g1r[W] = {}, g1i[W] = {};
+    regular_column_lanes(lx, ly, lz, r2, 0, p, dr, di, cur_re, cur_im);
+    for (int l = 0; l <= p; ++l) {
+      if (l + 1 <= p) regular_column_lanes(lx, ly, lz, r2, l + 1, p, dr, di, next_re, next_im);
+      const double wl = l == 0 ? 1.0 : 2.0;
+      for (int k = l; k <= p; ++k) {
         const double ar = l_re[at(k, l)], ai = l_im[at(k, l)];
-        ph += ar * rr[at(k, l)] + ai * ri[at(k, l)];  // Re L conj(R)
-        if (k == 0) continue;
-        if (l >= -(k - 1) && l <= k - 1) g0 += ar * rr[at(k - 1, l)] + ai * ri[at(k - 1, l)];
-        if (l - 1 >= -(k - 1)) {  // L_k^l conj(R_{k−1}^{l−1})
-          const double br = rr[at(k - 1, l - 1)], bi = ri[at(k - 1, l - 1)];
-          g1r += ar * br + ai * bi;
-          g1i += ai * br - ar * bi;
+        const double* br = cur_re + (k - l) * W;
+        const double* bi = cur_im + (k - l) * W;
+#pragma omp simd
+        for (int w = 0; w < W; ++w) ph[w] += wl * (ar * br[w] + ai * bi[w]);
+        if (k >= l + 1) {  // w_l Re(L_k^l conj(R_{k−1}^l))
+#pragma omp simd
+          for (int w = 0; w < W; ++w) g0[w] += wl * (ar * br[w - W] + ai * bi[w - W]);
+        }
+        if (l >= 1) {  // L_k^l conj(R_{k−1}^{l−1})
+          const double* cr = prev_re + (k - l) * W;
+          const double* ci = prev_im + (k - l) * W;
+#pragma omp simd
+          for (int w = 0; w < W; ++w) g1r[w] += ar * cr[w] + ai * ci[w], g1i[w] += ai * cr[w] - ar * ci[w];
+        }
+        if (k >= l + 2) {  // − conj(L_k^l) R_{k−1}^{l+1}
+          const double* cr = next_re + (k - l - 2) * W;
+          const double* ci = next_im + (k - l - 2) * W;
+#pragma omp simd
+          for (int w = 0; w < W; ++w) g1r[w] -= ar * cr[w] + ai * ci[w], g1i[w] -= ar * ci[w] - ai * cr[w];
         }
       }
-    phi[i] += ph;
-    ex[i] += g1r;
-    ey[i] += g1i;
-    ez[i] -= g0;
+      std::swap(prev_re, cur_re), std::swap(prev_im, cur_im);
+      std::swap(cur_re, next_re), std::swap(cur_im, next_im);
+    }
+    for (int w = 0; w < count; ++w) {
+      phi[i0 + w] += ph[w];
+      ex[i0 + w] += g1r[w];
+      ey[i0 + w] += g1i[w];
+      ez[i0 + w] -= g0[w];
+    }
   }
 }
 

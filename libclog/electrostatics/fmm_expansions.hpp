@@ -25,18 +25,14 @@ constexpr std::size_t expansion_size(int p) { return std::size_t(p + 1) * std::s
 /// The largest order the operators accept (stack scratch).
 inline constexpr int max_expansion_order = 40;
 
-/// R_n^m(x, y, z) for n ≤ p, all m (recurrences of Helgaker et al. Eq. 9.13.78–80).
-void regular_harmonics(double x, double y, double z, int p, double* re, double* im);
-/// I_n^m(x, y, z) for n ≤ p, all m (r > 0; Helgaker et al. Eq. 9.13.81–83).
-void irregular_harmonics(double x, double y, double z, int p, double* re, double* im);
-
 /// P2M: M_n^m += Σ_j q_j conj(R_n^m(y_j − c)) for the n sources (m ≥ 0 only; see fill_negative).
 void p2m(const double* x, const double* y, const double* z, const double* q, std::size_t n,
          const double* center, int p, double* m_re, double* m_im);
-/// M2M: the multipole of a child about c_child added to its parent's about c_parent,
-/// M'_n^m += Σ_{k,l} M_k^l conj(R_{n−k}^{m−l}(c_child − c_parent)) (m ≥ 0 only).
-void m2m(const double* child_re, const double* child_im, const double* shift, int p,
-         double* parent_re, double* parent_im);
+/// M2M: the multipoles of up to eight children about c_child added to their parent's about
+/// c_parent, M'_n^m += Σ_{k,l} M_k^l conj(R_{n−k}^{m−l}(c_child − c_parent)) (m ≥ 0 only);
+/// `count` children with shifts shift[w] = c_child − c_parent.
+void m2m(const double* const* child_re, const double* const* child_im, const double (*shift)[3],
+         int count, int p, double* parent_re, double* parent_im);
 /// M2L for up to m2l_lanes sources into one target at once, vectorised across the sources (each
 /// SIMD lane one source cell): L_k^l += (−1)^k Σ_{n ≤ p−k, m} M_n^m I_{n+k}^{m+l}(c_L − c_M)
 /// (m ≥ 0 only; triangular truncation n + k ≤ p). `count` ≤ m2l_lanes sources with multipoles
@@ -45,9 +41,10 @@ void m2m(const double* child_re, const double* child_im, const double* shift, in
 inline constexpr int m2l_lanes = 8;
 void m2l_batch(const double* const* sources_re, const double* const* sources_im, const double (*d)[3],
                int count, int p, double* l_re, double* l_im);
-/// L2L: L'_j^s += Σ_{k ≥ j, l} L_k^l conj(R_{k−j}^{l−s}(c_child − c_parent)) (s ≥ 0 only).
-void l2l(const double* parent_re, const double* parent_im, const double* shift, int p,
-         double* child_re, double* child_im);
+/// L2L to up to eight children: L'_j^s += Σ_{k ≥ j, l} L_k^l conj(R_{k−j}^{l−s}(c_child − c_parent))
+/// (s ≥ 0 only), `count` children with shifts shift[w] = c_child − c_parent.
+void l2l(const double* parent_re, const double* parent_im, const double (*shift)[3], int count,
+         int p, double* const* child_re, double* const* child_im);
 /// L2P: φ += Σ L_k^l conj(R_k^l(x − c)) and E += −∇φ, from the degree-1 coefficients of the
 /// local expansion shifted to x: E = (Re L'_1^1, Im L'_1^1, −L'_1^0).
 void l2p(const double* l_re, const double* l_im, const double* center, int p, const double* x,

@@ -139,81 +139,94 @@ __attribute__((target("avx512f,fma"))) void p2p_avx512(const TargetArrays& t, st
   }
 }
 
+// One target (broadcast xi … ri) against the eight sources of a vector (mask `valid`): the
+// target's sums ex … ph and the sources' sums sx … sp updated (Newton's third law).
+template <bool Radii, bool Newton>
+__attribute__((target("avx512f,fma"), always_inline)) inline void mutual_block(
+    __m512d xi, __m512d yi, __m512d zi, __m512d qi, __m512d ri, __m512d xj, __m512d yj, __m512d zj,
+    __m512d qj, __m512d rj, __mmask8 valid, __m512d& ex, __m512d& ey, __m512d& ez, __m512d& ph,
+    __m512d& sx, __m512d& sy, __m512d& sz, __m512d& sp) {
+  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5),
+                c2 = _mm512_set1_pd(3.0 / 8.0), c3 = _mm512_set1_pd(5.0 / 16.0);
+  const __m512d dx = _mm512_sub_pd(xi, xj), dy = _mm512_sub_pd(yi, yj), dz = _mm512_sub_pd(zi, zj);
+  const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+  __m512d rho2 = r2;
+  if constexpr (Radii) {
+    const __m512d sij = _mm512_add_pd(ri, rj);
+    rho2 = _mm512_max_pd(r2, _mm512_mul_pd(sij, sij));
+  }
+  const __mmask8 use = _mm512_mask_cmp_pd_mask(valid, rho2, zero, _CMP_GT_OQ);
+  const __m512d y0 = _mm512_maskz_rsqrt14_pd(use, rho2);
+  const __m512d e = _mm512_fnmadd_pd(_mm512_mul_pd(rho2, y0), y0, one);
+  const __m512d poly = Newton ? _mm512_fmadd_pd(half, e, one)  // y₀ (1 + e/2): one Newton step
+                              : _mm512_fmadd_pd(_mm512_fmadd_pd(_mm512_fmadd_pd(c3, e, c2), e, half), e, one);
+  const __m512d inv = _mm512_mul_pd(y0, poly);
+  const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
+  const __m512d qf = _mm512_mul_pd(qj, inv3), w = _mm512_mul_pd(qi, inv3);
+  ex = _mm512_fmadd_pd(qf, dx, ex);
+  ey = _mm512_fmadd_pd(qf, dy, ey);
+  ez = _mm512_fmadd_pd(qf, dz, ez);
+  sx = _mm512_fnmadd_pd(w, dx, sx);
+  sy = _mm512_fnmadd_pd(w, dy, sy);
+  sz = _mm512_fnmadd_pd(w, dz, sz);
+  if constexpr (Radii) {  // g = (3ρ² − r²)/(2ρ³)
+    const __m512d g = _mm512_mul_pd(_mm512_mul_pd(half, inv3), _mm512_fmsub_pd(_mm512_set1_pd(3.0), rho2, r2));
+    ph = _mm512_fmadd_pd(qj, g, ph);
+    sp = _mm512_fmadd_pd(qi, g, sp);
+  } else {
+    ph = _mm512_fmadd_pd(qj, inv, ph);
+    sp = _mm512_fmadd_pd(qi, inv, sp);
+  }
+}
+
 // Mutual AVX-512 form: two targets broadcast at a time against eight sources per vector; the
 // targets' sums stay in registers (one horizontal sum per target at the end) and the sources'
 // sums are accumulated in memory, vector by vector (they stay in L1 for a leaf's few hundred).
-template <bool Radii>
+// The two targets are written out as separate variables and the arrays as local restrict
+// pointers: with arrays of accumulators GCC 12 stored every accumulator to the stack in each
+// iteration, and reloaded the sum pointers (possible aliasing), which made the mutual form no
+// faster than the one-sided one.
+template <bool Radii, bool Newton>
 __attribute__((target("avx512f,fma"))) void p2p_mutual_avx512(const TargetArrays& t, const double* tq,
                                                                std::size_t nt, const SourceArrays& s,
                                                                const SumArrays& o, std::size_t ns) {
-  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0),
-                half = _mm512_set1_pd(0.5), c2 = _mm512_set1_pd(3.0 / 8.0),
-                c3 = _mm512_set1_pd(5.0 / 16.0), three = _mm512_set1_pd(3.0);
-  constexpr int T = 2;  // targets per pass
-  for (std::size_t i0 = 0; i0 < nt; i0 += T) {
-    const int nti = int(nt - i0 < T ? nt - i0 : T);
-    __m512d xi[T], yi[T], zi[T], ri[T], qi[T], ex[T], ey[T], ez[T], ph[T];
-    for (int a = 0; a < T; ++a) {
-      const std::size_t i = i0 + std::size_t(a < nti ? a : 0);
-      xi[a] = _mm512_set1_pd(t.x[i]);
-      yi[a] = _mm512_set1_pd(t.y[i]);
-      zi[a] = _mm512_set1_pd(t.z[i]);
-      qi[a] = a < nti ? _mm512_set1_pd(tq[i]) : zero;  // an idle slot acts on nothing
-      ri[a] = Radii ? _mm512_set1_pd(t.r[i]) : zero;
-      ex[a] = ey[a] = ez[a] = ph[a] = zero;
-    }
+  const __m512d zero = _mm512_setzero_pd();
+  const double* __restrict sxp = s.x;
+  const double* __restrict syp = s.y;
+  const double* __restrict szp = s.z;
+  const double* __restrict sqp = s.q;
+  const double* __restrict srp = s.r;
+  double* __restrict oex = o.ex;
+  double* __restrict oey = o.ey;
+  double* __restrict oez = o.ez;
+  double* __restrict ophi = o.phi;
+  for (std::size_t i0 = 0; i0 < nt; i0 += 2) {
+    const bool second = i0 + 1 < nt;
+    const std::size_t i1 = second ? i0 + 1 : i0;
+    const __m512d xa = _mm512_set1_pd(t.x[i0]), ya = _mm512_set1_pd(t.y[i0]), za = _mm512_set1_pd(t.z[i0]);
+    const __m512d xb = _mm512_set1_pd(t.x[i1]), yb = _mm512_set1_pd(t.y[i1]), zb = _mm512_set1_pd(t.z[i1]);
+    const __m512d qa = _mm512_set1_pd(tq[i0]), qb = second ? _mm512_set1_pd(tq[i1]) : zero;  // idle: acts on nothing
+    const __m512d ra = Radii ? _mm512_set1_pd(t.r[i0]) : zero, rb = Radii ? _mm512_set1_pd(t.r[i1]) : zero;
+    __m512d exa = zero, eya = zero, eza = zero, pha = zero, exb = zero, eyb = zero, ezb = zero, phb = zero;
     for (std::size_t j = 0; j < ns; j += 8) {
       const __mmask8 valid = ns - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (ns - j)) - 1u);
-      const __m512d xj = _mm512_maskz_loadu_pd(valid, s.x + j);
-      const __m512d yj = _mm512_maskz_loadu_pd(valid, s.y + j);
-      const __m512d zj = _mm512_maskz_loadu_pd(valid, s.z + j);
-      const __m512d qj = _mm512_maskz_loadu_pd(valid, s.q + j);
-      __m512d rj = zero;
-      if constexpr (Radii) rj = _mm512_maskz_loadu_pd(valid, s.r + j);
-      __m512d sx = _mm512_maskz_loadu_pd(valid, o.ex + j), sy = _mm512_maskz_loadu_pd(valid, o.ey + j),
-              sz = _mm512_maskz_loadu_pd(valid, o.ez + j), sp = _mm512_maskz_loadu_pd(valid, o.phi + j);
-      for (int a = 0; a < T; ++a) {
-        const __m512d dx = _mm512_sub_pd(xi[a], xj), dy = _mm512_sub_pd(yi[a], yj),
-                      dz = _mm512_sub_pd(zi[a], zj);
-        const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-        __m512d rho2 = r2;
-        if constexpr (Radii) {
-          const __m512d sij = _mm512_add_pd(ri[a], rj);
-          rho2 = _mm512_max_pd(r2, _mm512_mul_pd(sij, sij));
-        }
-        const __mmask8 use = _mm512_mask_cmp_pd_mask(valid, rho2, zero, _CMP_GT_OQ);
-        const __m512d y0 = _mm512_maskz_rsqrt14_pd(use, rho2);
-        const __m512d e = _mm512_fnmadd_pd(_mm512_mul_pd(rho2, y0), y0, one);
-        const __m512d poly = _mm512_fmadd_pd(_mm512_fmadd_pd(_mm512_fmadd_pd(c3, e, c2), e, half), e, one);
-        const __m512d inv = _mm512_mul_pd(y0, poly);
-        const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
-        const __m512d qf = _mm512_mul_pd(qj, inv3), w = _mm512_mul_pd(qi[a], inv3);
-        ex[a] = _mm512_fmadd_pd(qf, dx, ex[a]);
-        ey[a] = _mm512_fmadd_pd(qf, dy, ey[a]);
-        ez[a] = _mm512_fmadd_pd(qf, dz, ez[a]);
-        sx = _mm512_fnmadd_pd(w, dx, sx);
-        sy = _mm512_fnmadd_pd(w, dy, sy);
-        sz = _mm512_fnmadd_pd(w, dz, sz);
-        if constexpr (Radii) {  // g = (3ρ² − r²)/(2ρ³)
-          const __m512d g = _mm512_mul_pd(_mm512_mul_pd(half, inv3), _mm512_fmsub_pd(three, rho2, r2));
-          ph[a] = _mm512_fmadd_pd(qj, g, ph[a]);
-          sp = _mm512_fmadd_pd(qi[a], g, sp);
-        } else {
-          ph[a] = _mm512_fmadd_pd(qj, inv, ph[a]);
-          sp = _mm512_fmadd_pd(qi[a], inv, sp);
-        }
-      }
-      _mm512_mask_storeu_pd(o.ex + j, valid, sx);
-      _mm512_mask_storeu_pd(o.ey + j, valid, sy);
-      _mm512_mask_storeu_pd(o.ez + j, valid, sz);
-      _mm512_mask_storeu_pd(o.phi + j, valid, sp);
+      const __m512d xj = _mm512_maskz_loadu_pd(valid, sxp + j), yj = _mm512_maskz_loadu_pd(valid, syp + j),
+                    zj = _mm512_maskz_loadu_pd(valid, szp + j), qj = _mm512_maskz_loadu_pd(valid, sqp + j);
+      const __m512d rj = Radii ? _mm512_maskz_loadu_pd(valid, srp + j) : zero;
+      __m512d sx = _mm512_maskz_loadu_pd(valid, oex + j), sy = _mm512_maskz_loadu_pd(valid, oey + j),
+              sz = _mm512_maskz_loadu_pd(valid, oez + j), sp = _mm512_maskz_loadu_pd(valid, ophi + j);
+      mutual_block<Radii, Newton>(xa, ya, za, qa, ra, xj, yj, zj, qj, rj, valid, exa, eya, eza, pha, sx, sy, sz, sp);
+      mutual_block<Radii, Newton>(xb, yb, zb, qb, rb, xj, yj, zj, qj, rj, valid, exb, eyb, ezb, phb, sx, sy, sz, sp);
+      _mm512_mask_storeu_pd(oex + j, valid, sx);
+      _mm512_mask_storeu_pd(oey + j, valid, sy);
+      _mm512_mask_storeu_pd(oez + j, valid, sz);
+      _mm512_mask_storeu_pd(ophi + j, valid, sp);
     }
-    for (int a = 0; a < nti; ++a) {
-      const std::size_t i = i0 + std::size_t(a);
-      t.ex[i] += _mm512_reduce_add_pd(ex[a]);
-      t.ey[i] += _mm512_reduce_add_pd(ey[a]);
-      t.ez[i] += _mm512_reduce_add_pd(ez[a]);
-      t.phi[i] += _mm512_reduce_add_pd(ph[a]);
+    t.ex[i0] += _mm512_reduce_add_pd(exa), t.ey[i0] += _mm512_reduce_add_pd(eya);
+    t.ez[i0] += _mm512_reduce_add_pd(eza), t.phi[i0] += _mm512_reduce_add_pd(pha);
+    if (second) {
+      t.ex[i1] += _mm512_reduce_add_pd(exb), t.ey[i1] += _mm512_reduce_add_pd(eyb);
+      t.ez[i1] += _mm512_reduce_add_pd(ezb), t.phi[i1] += _mm512_reduce_add_pd(phb);
     }
   }
 }
@@ -242,11 +255,13 @@ void p2p(const TargetArrays& t, std::size_t nt, const SourceArrays& s, std::size
 }
 
 void p2p_mutual(const TargetArrays& t, const double* tq, std::size_t nt, const SourceArrays& s,
-                const SumArrays& o, std::size_t ns) {
+                const SumArrays& o, std::size_t ns, bool newton) {
 #ifdef CLOG_P2P_X86
   if (have_avx512()) {
-    if (t.r && s.r) p2p_mutual_avx512<true>(t, tq, nt, s, o, ns);
-    else if (!t.r && !s.r) p2p_mutual_avx512<false>(t, tq, nt, s, o, ns);
+    if (t.r && s.r)
+      newton ? p2p_mutual_avx512<true, true>(t, tq, nt, s, o, ns) : p2p_mutual_avx512<true, false>(t, tq, nt, s, o, ns);
+    else if (!t.r && !s.r)
+      newton ? p2p_mutual_avx512<false, true>(t, tq, nt, s, o, ns) : p2p_mutual_avx512<false, false>(t, tq, nt, s, o, ns);
     else p2p_mutual_portable(t, tq, nt, s, o, ns);
     return;
   }

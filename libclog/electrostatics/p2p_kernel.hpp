@@ -45,8 +45,10 @@ struct SumArrays {
   double* ez;
   double* phi;
 };
+/// `newton`: 1/ρ from the 14-bit estimate and one Newton step, relative error ≤ 1.5·2⁻²⁸ ≈ 5.6e-9
+/// (10 % fewer operations; for FMM requests of 1e-7 and coarser) instead of full precision.
 void p2p_mutual(const TargetArrays& a, const double* a_q, std::size_t na, const SourceArrays& b,
-                const SumArrays& b_sums, std::size_t nb);
+                const SumArrays& b_sums, std::size_t nb, bool newton = false);
 
 /// Which implementation p2p runs on this CPU ("avx512" or "portable").
 const char* p2p_implementation();

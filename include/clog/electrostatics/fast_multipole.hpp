@@ -18,8 +18,11 @@ namespace clog::electrostatics {
 struct FmmParams {
   double permittivity = 8.854e-12;  ///< ε, F/m (> 0)
   /// Target relative L2 error of the field over all charges (1e-12 ≤ accuracy ≤ 0.1). Sets
-  /// θ = 0.5 and p = ⌈ln(accuracy / C) / ln θ⌉ with C = 0.25 (1.5 below 16 charges per leaf;
-  /// C calibrated at θ = 0.5, see FastMultipole); ignored for a knob given explicitly below.
+  /// θ = 0.65 and p = ⌈ln(accuracy / C) / ln θ⌉ with C = 0.25 (1.5 below 16 charges per leaf),
+  /// and for requests needing p > 30 keeps p = 30 and takes θ = (accuracy / C)^{1/30} (see
+  /// FastMultipole); ignored for a knob given explicitly below. From 1e-7 up it also lets the
+  /// near field refine 1/r by one Newton step (relative error ≤ 1.7e-8 in 1/r³) instead of to
+  /// full precision.
   double accuracy = 1e-6;
   int order = 0;           ///< expansion order p (1 … 40); 0: from accuracy
   double opening_angle = 0.0;  ///< θ of the acceptance criterion (0 < θ < 1); 0: from accuracy
@@ -47,11 +50,15 @@ struct FmmParams {
 /// The relative L2 field error over all charges then behaves as C θ^p; measured at θ = 0.5,
 /// p = 6 … 16 (2500 charges): C = 1e-4 … 1.2e-2 for uniform, Plummer and cylinder-surface
 /// charges, ≤ 1e-10 on a line, up to 0.083 with 400 coincident charges in a cloud, and 0.24 … 0.69
-/// with one charge per leaf (every pair through the expansions). The order rule
+/// with one charge per leaf (every pair through the expansions); at θ = 0.65, 1e5 uniform
+/// charges: C = 1.5e-3 … 3.3e-3, 2500 charges in a deep tree: ≤ 1e-2. The order rule
 /// p = ⌈ln(accuracy / C) / ln θ⌉ therefore takes C = 0.25 (a margin of 3 over the worst case
-/// with leaves of 16 or more charges) and C = 1.5 for smaller leaves; the easy cases then land one
-/// to two orders of magnitude below the request (a user who knows the distribution sets `order`
-/// directly). tests/electrostatics/test_fmm.cpp
+/// with leaves of 16 or more charges) and C = 1.5 for smaller leaves; the easy cases then land two
+/// to three orders of magnitude below the request (a user who knows the distribution sets `order`
+/// directly: at θ = 0.65, p = 23 gives 1.1e-7 on 1e5 uniform charges). The default θ = 0.65
+/// balances the near field (P2P, which a larger θ shrinks) against the O(p⁴) M2L and the O(p²)
+/// P2M/L2P per charge (which it makes more expensive); θ from 0.6 to 0.7 costs the same within
+/// 10 % at 1e5 charges and 1e-7 (benchmarks/README.md). tests/electrostatics/test_fmm.cpp
 /// checks that the achieved error stays at or below the request. Open boundaries. Coordinates are
 /// rescaled to the root cell internally, so SI lengths of any size are fine. Work buffers and the
 /// tree are kept between calls and grow only. OpenMP over the cells of a level (P2M, M2M, L2L),
