@@ -91,35 +91,22 @@ constexpr int lanes = 8;
   return count;
 }
 
-/// One column m of the regular harmonics for eight points: given R_m^m in (dr, di), writes R_n^m
-/// for n = m … p to (re, im)[(n − m) · lanes + w] (the recurrences of regular_harmonics_lanes), and
-/// steps (dr, di) on to R_{m+1}^{m+1}. The column-by-column order keeps the working set in L1.
-[[gnu::always_inline]] inline void regular_column_lanes(const double* x, const double* y, const double* z,
-                                                        const double* r2, int m, int p, double* dr,
-                                                        double* di, double* re, double* im) {
-  constexpr int W = lanes;
-#pragma omp simd
-  for (int w = 0; w < W; ++w) re[w] = dr[w], im[w] = di[w];
-  if (m + 1 <= p) {
-#pragma omp simd
-    for (int w = 0; w < W; ++w) re[W + w] = z[w] * dr[w], im[W + w] = z[w] * di[w];
+/// The coefficients of the recurrence R_n^m = a_nm z R_{n−1}^m − f_nm r² R_{n−2}^m (Helgaker et al.
+/// Eq. 9.13.80): f_nm = 1/((n + m)(n − m)), a_nm = (2n − 1) f_nm, for n ≥ m + 2, n ≤ 41.
+struct RegularRecurrence {
+  double a[max_expansion_order + 2][max_expansion_order + 2] = {};
+  double f[max_expansion_order + 2][max_expansion_order + 2] = {};
+  RegularRecurrence() {
+    for (int n = 2; n <= max_expansion_order + 1; ++n)
+      for (int m = 0; m + 2 <= n; ++m) {
+        f[n][m] = 1.0 / (double(n + m) * double(n - m));
+        a[n][m] = (2 * n - 1) * f[n][m];
+      }
   }
-  for (int n = m + 2; n <= p; ++n) {  // R_n^m = ((2n−1) z R_{n−1}^m − r² R_{n−2}^m)/((n+m)(n−m))
-    const double f = 1.0 / (double(n + m) * double(n - m)), a = (2 * n - 1) * f;
-    double* q_re = re + (n - m) * W;
-    double* q_im = im + (n - m) * W;
-#pragma omp simd
-    for (int w = 0; w < W; ++w) {
-      q_re[w] = a * z[w] * q_re[w - W] - f * r2[w] * q_re[w - 2 * W];
-      q_im[w] = a * z[w] * q_im[w - W] - f * r2[w] * q_im[w - 2 * W];
-    }
-  }
-  const double f = -1.0 / (2.0 * (m + 1));  // R_{m+1}^{m+1} = −(x + iy)/(2m + 2) R_m^m
-#pragma omp simd
-  for (int w = 0; w < W; ++w) {
-    const double r = dr[w], i = di[w];
-    dr[w] = f * (x[w] * r - y[w] * i), di[w] = f * (x[w] * i + y[w] * r);
-  }
+};
+const RegularRecurrence& regular_recurrence() {
+  static const RegularRecurrence table;
+  return table;
 }
 
 /// Per-thread lane buffers for M2M and L2L, grown once.
@@ -131,45 +118,68 @@ double* lane_scratch(int p, int arrays) {
 }
 }  // namespace
 
-// Column by column (m), eight charges per pass: M_n^m += Σ_j q_j conj(R_n^m(y_j − c)), the lanes
-// of each column summed at its end. The charges' running R_m^m (scaled by q) are kept per charge.
+// Row by row (n) of each column m, all charges of the cell at once (vectorised over the charges,
+// each row summed by a SIMD reduction): M_n^m += Σ_j q_j conj(R_n^m(y_j − c)), with two rows of
+// R per charge kept (the recurrence R_n^m = a z R_{n−1}^m − f r² R_{n−2}^m) and R_m^m · q_j.
 CLOG_SIMD_CLONES
 void p2m(const double* x, const double* y, const double* z, const double* q, std::size_t n,
          const double* c, int p, double* m_re, double* m_im) {
-  constexpr int W = lanes;
-  const std::size_t groups = (n + W - 1) / W, col = std::size_t(p + 1) * W;
+  const RegularRecurrence& rec = regular_recurrence();
   thread_local std::vector<double> buffer;
-  const std::size_t size = 6 * groups * W + 2 * col + 2 * col;
-  if (buffer.size() < size) buffer.resize(size);
-  double* px = buffer.data();
-  double* py = px + groups * W;
-  double* pz = py + groups * W;
-  double* pr2 = pz + groups * W;
-  double* dr = pr2 + groups * W;  // R_m^m of each charge
-  double* di = dr + groups * W;
-  double* cr = di + groups * W;  // one column of R, then its lane sums
-  double* ci = cr + col;
-  double* sr = ci + col;
-  double* si = sr + col;
-  for (std::size_t g = 0; g < groups; ++g)
-    load_lanes(x, y, z, q, g * W, n, c, px + g * W, py + g * W, pz + g * W, dr + g * W);
-  for (std::size_t k = 0; k < groups * W; ++k)
-    pr2[k] = px[k] * px[k] + py[k] * py[k] + pz[k] * pz[k], di[k] = 0.0;
-  for (int m = 0; m <= p; ++m) {
-    const std::size_t rows = std::size_t(p + 1 - m) * W;
-    std::fill(sr, sr + rows, 0.0);
-    std::fill(si, si + rows, 0.0);
-    for (std::size_t g = 0; g < groups; ++g) {
-      const std::size_t o = g * W;
-      regular_column_lanes(px + o, py + o, pz + o, pr2 + o, m, p, dr + o, di + o, cr, ci);
+  if (buffer.size() < 10 * n) buffer.resize(10 * n);
+  double* __restrict dx = buffer.data();
+  double* __restrict dy = dx + n;
+  double* __restrict dz = dy + n;
+  double* __restrict r2 = dz + n;
+  double* __restrict dr = r2 + n;  // q R_m^m
+  double* __restrict di = dr + n;
+  double* __restrict ar = di + n;  // two rows of the column
+  double* __restrict ai = ar + n;
+  double* __restrict br = ai + n;
+  double* __restrict bi = br + n;
 #pragma omp simd
-      for (std::size_t t = 0; t < rows; ++t) sr[t] += cr[t], si[t] += ci[t];
+  for (std::size_t j = 0; j < n; ++j) {
+    dx[j] = x[j] - c[0], dy[j] = y[j] - c[1], dz[j] = z[j] - c[2];
+    r2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
+    dr[j] = q[j], di[j] = 0.0;
+  }
+  for (int m = 0; m <= p; ++m) {
+    double sr = 0.0, si = 0.0;  // row n = m: q R_m^m; row m + 1: z q R_m^m
+#pragma omp simd reduction(+ : sr, si)
+    for (std::size_t j = 0; j < n; ++j) sr += dr[j], si += di[j];
+    m_re[at(m, m)] += sr, m_im[at(m, m)] -= si;
+    if (m + 1 <= p) {
+      sr = 0.0, si = 0.0;
+#pragma omp simd reduction(+ : sr, si)
+      for (std::size_t j = 0; j < n; ++j) {
+        br[j] = dr[j], bi[j] = di[j];  // b: row n − 2, a: row n − 1
+        ar[j] = dz[j] * dr[j], ai[j] = dz[j] * di[j];
+        sr += ar[j], si += ai[j];
+      }
+      m_re[at(m + 1, m)] += sr, m_im[at(m + 1, m)] -= si;
     }
-    for (int k = m; k <= p; ++k) {
-      double a = 0.0, b = 0.0;
-      for (int w = 0; w < W; ++w) a += sr[(k - m) * W + w], b += si[(k - m) * W + w];
-      m_re[at(k, m)] += a;
-      m_im[at(k, m)] -= b;
+    double* p1r = ar;  // row n − 1
+    double* p1i = ai;
+    double* p2r = br;  // row n − 2, overwritten by row n
+    double* p2i = bi;
+    for (int k = m + 2; k <= p; ++k) {
+      const double a = rec.a[k][m], f = rec.f[k][m];
+      sr = 0.0, si = 0.0;
+#pragma omp simd reduction(+ : sr, si)
+      for (std::size_t j = 0; j < n; ++j) {
+        const double vr = a * dz[j] * p1r[j] - f * r2[j] * p2r[j];
+        const double vi = a * dz[j] * p1i[j] - f * r2[j] * p2i[j];
+        p2r[j] = vr, p2i[j] = vi;
+        sr += vr, si += vi;
+      }
+      m_re[at(k, m)] += sr, m_im[at(k, m)] -= si;
+      std::swap(p1r, p2r), std::swap(p1i, p2i);
+    }
+    const double g = -1.0 / (2.0 * (m + 1));  // R_{m+1}^{m+1} = −(x + iy)/(2m + 2) R_m^m
+#pragma omp simd
+    for (std::size_t j = 0; j < n; ++j) {
+      const double vr = dr[j], vi = di[j];
+      dr[j] = g * (dx[j] * vr - dy[j] * vi), di[j] = g * (dx[j] * vi + dy[j] * vr);
     }
   }
 }
@@ -449,69 +459,95 @@ void l2l(const double* p_re, const double* p_im, const double (*shift)[3], int c
     }
 }
 
-// Eight targets per pass (lanes), the m < 0 terms folded onto m > 0 by X_n^{−m} = (−1)^m conj(X_n^m):
-//   φ = Σ_k Σ_{l ≥ 0} w_l Re(L_k^l conj(R_k^l)),  w_0 = 1, w_{l>0} = 2,
-//   L'_1^0 = Σ_k Σ_{0 ≤ l ≤ k−1} w_l Re(L_k^l conj(R_{k−1}^l)),
-//   L'_1^1 = Σ_k [Σ_{1 ≤ l ≤ k} L_k^l conj(R_{k−1}^{l−1}) − Σ_{0 ≤ l ≤ k−2} conj(L_k^l) R_{k−1}^{l+1}].
-// The harmonics are made column by column (l), three columns (l − 1, l, l + 1) at a time.
+// Like P2M, row by row (n) of each column m of R_n^m(x_i − c), all targets of the cell at once.
+// With the m < 0 terms folded onto m ≥ 0 by X_n^{−m} = (−1)^m conj(X_n^m), each R_n^m adds
+//   φ += w_m Re(L_n^m conj(R_n^m)),                 w_0 = 1, w_{m>0} = 2,
+//   L'_1^0 += w_m Re(L_{n+1}^m conj(R_n^m)),
+//   L'_1^1 += L_{n+1}^{m+1} conj(R_n^m) − [m ≥ 1] conj(L_{n+1}^{m−1}) R_n^m,
+// the degree-1 coefficients of L shifted to x_i (L'_j^s = Σ L_k^l conj(R_{k−j}^{l−s})); E = −∇φ =
+// (Re L'_1^1, Im L'_1^1, −L'_1^0).
 CLOG_SIMD_CLONES
 void l2p(const double* l_re, const double* l_im, const double* c, int p, const double* x,
          const double* y, const double* z, std::size_t n, double* ex, double* ey, double* ez,
          double* phi) {
-  constexpr int W = lanes;
-  const std::size_t col = std::size_t(p + 2) * W;
+  const RegularRecurrence& rec = regular_recurrence();
   thread_local std::vector<double> buffer;
-  if (buffer.size() < 6 * col) buffer.resize(6 * col);
-  // column l holds R_k^l at [(k − l) W + w]; prev = l − 1, cur = l, next = l + 1
-  double* prev_re = buffer.data();
-  double* prev_im = prev_re + col;
-  double* cur_re = prev_im + col;
-  double* cur_im = cur_re + col;
-  double* next_re = cur_im + col;
-  double* next_im = next_re + col;
-  double lx[W], ly[W], lz[W], one[W], r2[W], dr[W], di[W];
-  for (std::size_t i0 = 0; i0 < n; i0 += W) {
-    const int count = load_lanes(x, y, z, nullptr, i0, n, c, lx, ly, lz, one);
+  if (buffer.size() < 14 * n) buffer.resize(14 * n);
+  double* __restrict dx = buffer.data();
+  double* __restrict dy = dx + n;
+  double* __restrict dz = dy + n;
+  double* __restrict r2 = dz + n;
+  double* __restrict dr = r2 + n;  // R_m^m
+  double* __restrict di = dr + n;
+  double* __restrict ar = di + n;  // two rows of the column
+  double* __restrict ai = ar + n;
+  double* __restrict br = ai + n;
+  double* __restrict bi = br + n;
+  double* __restrict ph = bi + n;  // the sums φ, L'_1^0, L'_1^1
+  double* __restrict g0 = ph + n;
+  double* __restrict g1r = g0 + n;
+  double* __restrict g1i = g1r + n;
 #pragma omp simd
-    for (int w = 0; w < W; ++w) r2[w] = lx[w] * lx[w] + ly[w] * ly[w] + lz[w] * lz[w], dr[w] = 1.0, di[w] = 0.0;
-    double ph[W] = {}, g0[W] = {}, g1r[W] = {}, g1i[W] = {};
-    regular_column_lanes(lx, ly, lz, r2, 0, p, dr, di, cur_re, cur_im);
-    for (int l = 0; l <= p; ++l) {
-      if (l + 1 <= p) regular_column_lanes(lx, ly, lz, r2, l + 1, p, dr, di, next_re, next_im);
-      const double wl = l == 0 ? 1.0 : 2.0;
-      for (int k = l; k <= p; ++k) {
-        const double ar = l_re[at(k, l)], ai = l_im[at(k, l)];
-        const double* br = cur_re + (k - l) * W;
-        const double* bi = cur_im + (k - l) * W;
+  for (std::size_t j = 0; j < n; ++j) {
+    dx[j] = x[j] - c[0], dy[j] = y[j] - c[1], dz[j] = z[j] - c[2];
+    r2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
+    dr[j] = 1.0, di[j] = 0.0;
+    ph[j] = g0[j] = g1r[j] = g1i[j] = 0.0;
+  }
+  // the contributions of one row R_n^m = (vr, vi) of target j
+  auto add_row = [&](int nn, int m, double wm) {
+    const double lr = l_re[at(nn, m)], li = l_im[at(nn, m)];
+    const bool up = nn + 1 <= p;
+    const double ur = up ? l_re[at(nn + 1, m)] : 0.0, ui = up ? l_im[at(nn + 1, m)] : 0.0;
+    const double sr = up ? l_re[at(nn + 1, m + 1)] : 0.0, si = up ? l_im[at(nn + 1, m + 1)] : 0.0;
+    const double tr = up && m >= 1 ? l_re[at(nn + 1, m - 1)] : 0.0, ti = up && m >= 1 ? l_im[at(nn + 1, m - 1)] : 0.0;
+    return [=](double vr, double vi, std::size_t j) {
+      ph[j] += wm * (lr * vr + li * vi);
+      g0[j] += wm * (ur * vr + ui * vi);
+      g1r[j] += sr * vr + si * vi - (tr * vr + ti * vi);
+      g1i[j] += si * vr - sr * vi - (tr * vi - ti * vr);
+    };
+  };
+  for (int m = 0; m <= p; ++m) {
+    const double wm = m == 0 ? 1.0 : 2.0;
+    {
+      const auto add = add_row(m, m, wm);
 #pragma omp simd
-        for (int w = 0; w < W; ++w) ph[w] += wl * (ar * br[w] + ai * bi[w]);
-        if (k >= l + 1) {  // w_l Re(L_k^l conj(R_{k−1}^l))
-#pragma omp simd
-          for (int w = 0; w < W; ++w) g0[w] += wl * (ar * br[w - W] + ai * bi[w - W]);
-        }
-        if (l >= 1) {  // L_k^l conj(R_{k−1}^{l−1})
-          const double* cr = prev_re + (k - l) * W;
-          const double* ci = prev_im + (k - l) * W;
-#pragma omp simd
-          for (int w = 0; w < W; ++w) g1r[w] += ar * cr[w] + ai * ci[w], g1i[w] += ai * cr[w] - ar * ci[w];
-        }
-        if (k >= l + 2) {  // − conj(L_k^l) R_{k−1}^{l+1}
-          const double* cr = next_re + (k - l - 2) * W;
-          const double* ci = next_im + (k - l - 2) * W;
-#pragma omp simd
-          for (int w = 0; w < W; ++w) g1r[w] -= ar * cr[w] + ai * ci[w], g1i[w] -= ar * ci[w] - ai * cr[w];
-        }
-      }
-      std::swap(prev_re, cur_re), std::swap(prev_im, cur_im);
-      std::swap(cur_re, next_re), std::swap(cur_im, next_im);
+      for (std::size_t j = 0; j < n; ++j) add(dr[j], di[j], j);
     }
-    for (int w = 0; w < count; ++w) {
-      phi[i0 + w] += ph[w];
-      ex[i0 + w] += g1r[w];
-      ey[i0 + w] += g1i[w];
-      ez[i0 + w] -= g0[w];
+    if (m + 1 <= p) {
+      const auto add = add_row(m + 1, m, wm);
+#pragma omp simd
+      for (std::size_t j = 0; j < n; ++j) {
+        br[j] = dr[j], bi[j] = di[j];
+        ar[j] = dz[j] * dr[j], ai[j] = dz[j] * di[j];
+        add(ar[j], ai[j], j);
+      }
+    }
+    double* p1r = ar;
+    double* p1i = ai;
+    double* p2r = br;
+    double* p2i = bi;
+    for (int k = m + 2; k <= p; ++k) {
+      const double a = rec.a[k][m], f = rec.f[k][m];
+      const auto add = add_row(k, m, wm);
+#pragma omp simd
+      for (std::size_t j = 0; j < n; ++j) {
+        const double vr = a * dz[j] * p1r[j] - f * r2[j] * p2r[j];
+        const double vi = a * dz[j] * p1i[j] - f * r2[j] * p2i[j];
+        p2r[j] = vr, p2i[j] = vi;
+        add(vr, vi, j);
+      }
+      std::swap(p1r, p2r), std::swap(p1i, p2i);
+    }
+    const double g = -1.0 / (2.0 * (m + 1));
+#pragma omp simd
+    for (std::size_t j = 0; j < n; ++j) {
+      const double vr = dr[j], vi = di[j];
+      dr[j] = g * (dx[j] * vr - dy[j] * vi), di[j] = g * (dx[j] * vi + dy[j] * vr);
     }
   }
+  for (std::size_t j = 0; j < n; ++j) phi[j] += ph[j], ex[j] += g1r[j], ey[j] += g1i[j], ez[j] -= g0[j];
 }
 
 }  // namespace clog::electrostatics::detail
