@@ -11,9 +11,10 @@
 ///             anchors' accuracy), N = 1e3 ... 1e6;
 ///   pme       ParticleMeshEwald, the cube fully periodic, accuracy 1e-6, N = 1e3 ... 1e5;
 ///   slab_pme  SlabEwald (periodic y, z; open x) with PME, accuracy 1e-6, N = 1e3 ... 1e5;
-/// each at 1 and 2 OpenMP threads. seconds is the median wall time of one compute() (at least 3
-/// calls and 0.3 s in all, or a single call when it takes over 1 s; the solver is constructed,
-/// FFTW plans included, outside the clock; the FMM's tree is rebuilt at every call). For the open
+/// each at 1 and 2 OpenMP threads. seconds is the median wall time of one compute() after the
+/// first (at least 3 calls and 0.3 s in all, or a single call when it takes over 1 s; the solver
+/// is constructed, FFTW plans included, outside the clock; the FMM's tree is rebuilt at every
+/// call); first_call_seconds is the first call (allocation and first touch of the buffers). For the open
 /// methods achieved_error is the relative L2 field error against the exact sum on 200 sampled
 /// charges. A point whose time, extrapolated from the previous size (as N² for direct, N for the
 /// others), would exceed --max-seconds is skipped and said so on stdout.
@@ -28,7 +29,7 @@
 /// achieved_error = ||E - E_ref||_2 / ||E_ref||_2 over all charges, seconds as above, 1 thread.
 ///
 /// Usage: clog_bench_field [--out DIR] [--max-n N] [--max-seconds S] [--wait-idle S]
-/// Writes DIR/field_scaling.csv (method,n,threads,seconds,achieved_error) and
+/// Writes DIR/field_scaling.csv (method,n,threads,seconds,first_call_seconds,achieved_error) and
 /// DIR/field_accuracy.csv (method,requested_accuracy,achieved_error,seconds,parameters) and prints
 /// both tables.
 
@@ -112,15 +113,22 @@ Charges random_charges(std::size_t n, const Vec3& box, double q_lo, double q_hi,
   return c;
 }
 
-/// Median wall time of one solver.compute(charges) (>= 3 calls and >= 0.3 s, or one call over
-/// 1 s); the field of the last call is left in `field`.
-double time_compute(es::FieldSolver& solver, const Charges& c, std::vector<Vec3>& field) {
+/// Median wall time of one solver.compute(charges) (field and potential) after the first call (>= 3 calls and >= 0.3 s,
+/// or one call when it takes over 1 s), as in the later steps of a simulation; the first call
+/// (allocation and first touch of the buffers, FFTW plans) is timed apart into *first. The
+/// field of the last call is left in `field`.
+double time_compute(es::FieldSolver& solver, const Charges& c, std::vector<Vec3>& field,
+                    double* first = nullptr) {
   field.assign(c.position.size(), Vec3::Zero());
+  std::vector<double> potential(c.position.size());  // field and potential, as the anchors
+  const auto t_first = Clock::now();
+  solver.compute(c.set(), field, potential);
+  if (first) *first = std::chrono::duration<double>(Clock::now() - t_first).count();
   std::vector<double> t;
   double total = 0.0;
   while (t.size() < 3 || (total < 0.3 && t.size() < 1000)) {
     const auto t0 = Clock::now();
-    solver.compute(c.set(), field, {});
+    solver.compute(c.set(), field, potential);
     t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     total += t.back();
     if (t.size() == 1 && t.back() > 1.0) break;
@@ -181,9 +189,9 @@ void scaling(const Options& opt) {
       << ", charges uniform in [-1;1] fC in a cube of edge 10 um N^(1/3), direct/fmm: open, pme: "
          "periodic, slab_pme: periodic yz; accuracy="
       << pme_scaling_accuracy << " (fmm_p23: order 23, accuracy 1e-7)\n";
-  csv << "method,n,threads,seconds,achieved_error\n";
+  csv << "method,n,threads,seconds,first_call_seconds,achieved_error\n";
   csv.precision(6);
-  std::printf("%-9s %8s %7s %11s %14s\n", "method", "n", "threads", "seconds", "achieved_error");
+  std::printf("%-9s %8s %7s %11s %11s %14s\n", "method", "n", "threads", "seconds", "first call", "achieved_error");
 
   struct Method {
     const char* name;
@@ -241,12 +249,13 @@ void scaling(const Options& opt) {
           p.accuracy = pme_scaling_accuracy;
           solver = std::make_unique<es::SlabEwald>(p);
         }
-        const double s = time_compute(*solver, c, field);
+        double first = 0.0;
+        const double s = time_compute(*solver, c, field, &first);
         const bool open = name == "direct" || name == "fmm" || name == "fmm_p23";
         const double err = open && name != "direct" && t == 1 ? sampled_error(c, field, sampled_targets)
                                                               : std::nan("");
-        csv << m.name << "," << n << "," << t << "," << s << "," << err << "\n" << std::flush;
-        std::printf("%-9s %8zu %7d %11.4g %14.3e\n", m.name, n, t, s, err);
+        csv << m.name << "," << n << "," << t << "," << s << "," << first << "," << err << "\n" << std::flush;
+        std::printf("%-9s %8zu %7d %11.4g %11.4g %14.3e\n", m.name, n, t, s, first, err);
         std::fflush(stdout);
         last_n = nd;
         last_s = s;

@@ -36,9 +36,10 @@ struct FieldMethodParams {
 };
 
 /// Above this many charges "auto" picks the FMM over the direct sum in open space: the measured
-/// crossover at requested accuracy 1e-6 (order 18 by the rule) on one core is about 3.5e4 charges
-/// (1.1e4 at order 10, 5e3 at accuracy 1e-3; benchmarks/README.md).
-inline constexpr std::size_t fmm_crossover_charges = 30000;
+/// crossover at requested accuracy 1e-6 (order 29 by the rule) on one core is about 3e3 to 5e3
+/// charges (FMM 0.040 s against 0.054 s at 1e4; below 3e3 at accuracy 1e-3;
+/// benchmarks/README.md).
+inline constexpr std::size_t fmm_crossover_charges = 5000;
 
 /// The solver for `params`. "auto": open — DirectSum below fmm_crossover_charges, else
 /// FastMultipole; yz — SlabEwald (classic Ewald below 1000 charges, PME above); xyz — Ewald below
