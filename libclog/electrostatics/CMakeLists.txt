@@ -7,6 +7,7 @@ clog_add_module(electrostatics
     fast_multipole.cpp
     field_method.cpp
     fmm_expansions.cpp
+    fmm_rotation.cpp
     particle_mesh_ewald.cpp
     slab_ewald.cpp
     static_cake_field.cpp

@@ -12,6 +12,7 @@
 #include "clog/core/parallel.hpp"
 #include "clog/core/units.hpp"
 #include "fmm_expansions.hpp"
+#include "fmm_rotation.hpp"
 #include "p2p_kernel.hpp"
 
 namespace clog::electrostatics {
@@ -49,6 +50,10 @@ constexpr std::ptrdiff_t no_self = std::ptrdiff_t(1) << 60;
 /// Newton step (relative error ≤ 1.5·2⁻²⁸ ≈ 5.6e-9 in 1/ρ, 1.7e-8 in 1/ρ³: a fifth of the
 /// request) instead of to full precision (≤ 2⁻⁵⁷); see p2p_mutual.
 constexpr double newton_accuracy = 1e-7;
+
+/// From this order up an M2L batch runs by rotation to the z axis (fmm_rotation.hpp): measured
+/// 1.1× faster than the direct O(p⁴) contraction at order 10, 2.2× at 23, 3× at 31.
+constexpr int rotation_min_order = 10;
 
 /// The error constant C of the rule accuracy = C θ^p (FastMultipole's documentation): 0.25, or
 /// 1.5 for leaves of fewer than 16 charges.
@@ -383,16 +388,25 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
 
   lap(stats_.seconds_upward);
 
-  // 4. M2L from the interaction lists.
+  // 4. M2L from the interaction lists, eight sources at a time: by rotation to the z axis
+  // (O(p³)) from order rotation_min_order up, directly (O(p⁴)) below; the rotated batches of a
+  // target share one lane accumulator, summed once at the end of its list.
   parallel_dynamic(n_cells, [&](std::size_t a) {
     const Cell& A = t.cells[a];
     constexpr int W = detail::m2l_lanes;
     const double* src_re[W];
     const double* src_im[W];
     double d[W][3];
-    std::fill_n(&t.l_re[a * ne], ne, 0.0), std::fill_n(&t.l_im[a * ne], ne, 0.0);
-    for (std::uint32_t k0 = t.m2l_begin[a]; k0 < t.m2l_begin[a + 1]; k0 += W) {
-      const int count = int(std::min<std::uint32_t>(W, t.m2l_begin[a + 1] - k0));
+    double* l_re = &t.l_re[a * ne];
+    double* l_im = &t.l_im[a * ne];
+    std::fill_n(l_re, ne, 0.0), std::fill_n(l_im, ne, 0.0);
+    const std::uint32_t begin = t.m2l_begin[a], end = t.m2l_begin[a + 1];
+    if (begin == end) return;
+    const int p_target = t.m2l_order[end - 1];  // the list is sorted by order
+    thread_local std::vector<double> acc;
+    bool rotated = false;
+    for (std::uint32_t k0 = begin; k0 < end; k0 += W) {
+      const int count = int(std::min<std::uint32_t>(W, end - k0));
       for (int w = 0; w < count; ++w) {
         const std::uint32_t b = t.m2l_source[k0 + std::uint32_t(w)];
         const Cell& B = t.cells[b];
@@ -400,8 +414,14 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
         for (int axis = 0; axis < 3; ++axis) d[w][axis] = A.center[axis] - B.center[axis];
       }
       const int p_batch = t.m2l_order[k0 + std::uint32_t(count - 1)];  // the batch's largest
-      detail::m2l_batch(src_re, src_im, d, count, p_batch, &t.l_re[a * ne], &t.l_im[a * ne]);
+      if (p_batch >= rotation_min_order) {
+        if (!rotated) acc.assign(expansion_size(p_target) * W, 0.0), rotated = true;
+        detail::m2l_rotated_batch(src_re, src_im, d, count, p_batch, acc.data());
+      } else {
+        detail::m2l_batch(src_re, src_im, d, count, p_batch, l_re, l_im);
+      }
     }
+    if (rotated) detail::m2l_rotated_finish(acc.data(), p_target, l_re, l_im);
   });
 
   lap(stats_.seconds_m2l);
