@@ -4,7 +4,10 @@ clog_add_test_suite(electrostatics
     test_ewald.cpp
     test_field_method.cpp
     test_fmm.cpp
+    test_fmm_operators.cpp
     test_hard_cases.cpp
     test_slab.cpp
     test_static_cake.cpp
   LIBS clog::electrostatics)
+# test_fmm_operators.cpp tests the FMM's internal operators (libclog/electrostatics/*.hpp).
+target_include_directories(clog_tests_electrostatics PRIVATE ${PROJECT_SOURCE_DIR}/libclog/electrostatics)
