@@ -46,7 +46,8 @@ struct FmmParams {
 /// (Greengard & Rokhlin 1987, Theorem 3.2 for the two-sided expansion; Dehnen 2014, Sec. 4.2).
 /// Each accepted pair gets its own order p' = ⌈p ln θ / ln ρ⌉ ≤ p, ρ = (R_A + R_B)/d, so that
 /// ρ^{p'} ≤ θ^p: every M2L meets the bound of the worst accepted pair, at a fraction of the cost
-/// for well-separated ones (the lists are sorted by p' and M2L runs eight sources at a time).
+/// for well-separated ones (the lists are sorted by p' and M2L runs eight sources at a time; from
+/// p' = 10 up by rotation of the expansions to the z axis, O(p³), White & Head-Gordon 1996).
 /// The relative L2 field error over all charges then behaves as C θ^p; measured at θ = 0.5,
 /// p = 6 … 16 (2500 charges): C = 1e-4 … 1.2e-2 for uniform, Plummer and cylinder-surface
 /// charges, ≤ 1e-10 on a line, up to 0.083 with 400 coincident charges in a cloud, and 0.24 … 0.69
