@@ -370,7 +370,7 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
       std::fill_n(mr, ne, 0.0), std::fill_n(mi, ne, 0.0);
       if (cell.leaf()) {
         detail::p2m(&t.x[cell.begin], &t.y[cell.begin], &t.z[cell.begin], &t.q[cell.begin],
-                    cell.end - cell.begin, cell.center, p, mr, mi);
+                    cell.end - cell.begin, cell.center, 1.0 / cell.half, p, mr, mi);
       } else {
         const double* child_re[8];
         const double* child_im[8];
@@ -378,9 +378,9 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
         for (int w = 0; w < cell.children; ++w) {
           const std::uint32_t ch = cell.child + std::uint32_t(w);
           child_re[w] = &t.m_re[ch * ne], child_im[w] = &t.m_im[ch * ne];
-          for (int a = 0; a < 3; ++a) shift[w][a] = t.cells[ch].center[a] - cell.center[a];
+          for (int a = 0; a < 3; ++a) shift[w][a] = (t.cells[ch].center[a] - cell.center[a]) / cell.half;
         }
-        detail::m2m(child_re, child_im, shift, cell.children, p, mr, mi);
+        detail::m2m(child_re, child_im, shift, 0.5, cell.children, p, mr, mi);  // h_child = h / 2
       }
       detail::fill_negative(p, mr, mi);
     });
@@ -396,7 +396,7 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     constexpr int W = detail::m2l_lanes;
     const double* src_re[W];
     const double* src_im[W];
-    double d[W][3];
+    double d[W][3], ratio[W];
     double* l_re = &t.l_re[a * ne];
     double* l_im = &t.l_im[a * ne];
     std::fill_n(l_re, ne, 0.0), std::fill_n(l_im, ne, 0.0);
@@ -411,14 +411,15 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
         const std::uint32_t b = t.m2l_source[k0 + std::uint32_t(w)];
         const Cell& B = t.cells[b];
         src_re[w] = &t.m_re[b * ne], src_im[w] = &t.m_im[b * ne];
-        for (int axis = 0; axis < 3; ++axis) d[w][axis] = A.center[axis] - B.center[axis];
+        for (int axis = 0; axis < 3; ++axis) d[w][axis] = (A.center[axis] - B.center[axis]) / A.half;
+        ratio[w] = B.half / A.half;
       }
       const int p_batch = t.m2l_order[k0 + std::uint32_t(count - 1)];  // the batch's largest
       if (p_batch >= rotation_min_order) {
         if (!rotated) acc.assign(expansion_size(p_target) * W, 0.0), rotated = true;
-        detail::m2l_rotated_batch(src_re, src_im, d, count, p_batch, acc.data());
+        detail::m2l_rotated_batch(src_re, src_im, d, ratio, count, p_batch, acc.data());
       } else {
-        detail::m2l_batch(src_re, src_im, d, count, p_batch, l_re, l_im);
+        detail::m2l_batch(src_re, src_im, d, ratio, count, p_batch, l_re, l_im);
       }
     }
     if (rotated) detail::m2l_rotated_finish(acc.data(), p_target, l_re, l_im);
@@ -441,9 +442,9 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
       for (int w = 0; w < cell.children; ++w) {
         const std::uint32_t ch = cell.child + std::uint32_t(w);
         child_re[w] = &t.l_re[ch * ne], child_im[w] = &t.l_im[ch * ne];
-        for (int a = 0; a < 3; ++a) shift[w][a] = t.cells[ch].center[a] - cell.center[a];
+        for (int a = 0; a < 3; ++a) shift[w][a] = (t.cells[ch].center[a] - cell.center[a]) / cell.half;
       }
-      detail::l2l(&t.l_re[ci * ne], &t.l_im[ci * ne], shift, cell.children, p, child_re, child_im);
+      detail::l2l(&t.l_re[ci * ne], &t.l_im[ci * ne], shift, 0.5, cell.children, p, child_re, child_im);
     });
   }
 
@@ -458,7 +459,7 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     const std::uint32_t a = t.leaves[k];
     const Cell& A = t.cells[a];
     const std::size_t b0 = A.begin, nt = A.end - A.begin;
-    detail::l2p(&t.l_re[a * ne], &t.l_im[a * ne], A.center, p, &t.x[b0], &t.y[b0], &t.z[b0], nt,
+    detail::l2p(&t.l_re[a * ne], &t.l_im[a * ne], A.center, 1.0 / A.half, p, &t.x[b0], &t.y[b0], &t.z[b0], nt,
                 &t.ex[b0], &t.ey[b0], &t.ez[b0], &t.phi[b0]);
   });
   lap(stats_.seconds_l2p);

@@ -123,7 +123,7 @@ double* lane_scratch(int p, int arrays) {
 // R per charge kept (the recurrence R_n^m = a z R_{n−1}^m − f r² R_{n−2}^m) and R_m^m · q_j.
 CLOG_SIMD_CLONES
 void p2m(const double* x, const double* y, const double* z, const double* q, std::size_t n,
-         const double* c, int p, double* m_re, double* m_im) {
+         const double* c, double inv_h, int p, double* m_re, double* m_im) {
   const RegularRecurrence& rec = regular_recurrence();
   thread_local std::vector<double> buffer;
   if (buffer.size() < 10 * n) buffer.resize(10 * n);
@@ -139,7 +139,7 @@ void p2m(const double* x, const double* y, const double* z, const double* q, std
   double* __restrict bi = br + n;
 #pragma omp simd
   for (std::size_t j = 0; j < n; ++j) {
-    dx[j] = x[j] - c[0], dy[j] = y[j] - c[1], dz[j] = z[j] - c[2];
+    dx[j] = (x[j] - c[0]) * inv_h, dy[j] = (y[j] - c[1]) * inv_h, dz[j] = (z[j] - c[2]) * inv_h;
     r2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
     dr[j] = q[j], di[j] = 0.0;
   }
@@ -217,7 +217,7 @@ namespace {
 // The children in lanes: M'_n^m += Σ_w Σ_{k,l} M_k^l(w) conj(R_{n−k}^{m−l}(shift_w)).
 CLOG_SIMD_CLONES
 void m2m(const double* const* child_re, const double* const* child_im, const double (*shift)[3],
-         int count, int p, double* p_re, double* p_im) {
+         double ratio, int count, int p, double* p_re, double* p_im) {
   constexpr int W = lanes;
   const std::size_t ne = expansion_size(p);
   double* rr = lane_scratch(p, 4);
@@ -225,11 +225,13 @@ void m2m(const double* const* child_re, const double* const* child_im, const dou
   double* mr = ri + ne * W;
   double* mi = mr + ne * W;
   shift_harmonics_lanes(shift, count, p, rr, ri);
-  for (int w = 0; w < W; ++w)
-    for (std::size_t c = 0; c < ne; ++c) {
-      mr[c * W + w] = w < count ? child_re[w][c] : 0.0;
-      mi[c * W + w] = w < count ? child_im[w][c] : 0.0;
-    }
+  double f = 1.0;  // ratio^k: the children's multipoles in the parent's unit
+  for (int k = 0; k <= p; f *= ratio, ++k)
+    for (std::size_t c = at(k, -k); c <= at(k, k); ++c)
+      for (int w = 0; w < W; ++w) {
+        mr[c * W + w] = w < count ? f * child_re[w][c] : 0.0;
+        mi[c * W + w] = w < count ? f * child_im[w][c] : 0.0;
+      }
   for (int n = 0; n <= p; ++n)
     for (int m = 0; m <= n; ++m) {
       double sr[W] = {}, si[W] = {};
@@ -309,7 +311,7 @@ bool m2l_have_avx512() {
 
 CLOG_SIMD_CLONES
 void m2l_batch(const double* const* src_re, const double* const* src_im, const double (*d)[3],
-               int count, int p, double* l_re, double* l_im) {
+               const double* ratio, int count, int p, double* l_re, double* l_im) {
   constexpr int W = m2l_lanes;
   const std::size_t ne = expansion_size(p);
   // per-thread scratch, grown once: I(d_w) and M_w in lane-minor layout, index·W + w
@@ -325,11 +327,14 @@ void m2l_batch(const double* const* src_re, const double* const* src_im, const d
     x[w] = on ? d[w][0] : 1.0, y[w] = on ? d[w][1] : 0.0, z[w] = on ? d[w][2] : 0.0;
     inv_r2[w] = 1.0 / (x[w] * x[w] + y[w] * y[w] + z[w] * z[w]);
   }
-  for (int w = 0; w < W; ++w)
-    for (std::size_t c = 0; c < ne; ++c) {
-      mr[c * W + w] = w < count ? src_re[w][c] : 0.0;
-      mi[c * W + w] = w < count ? src_im[w][c] : 0.0;
-    }
+  for (int w = 0; w < W; ++w) {
+    double f = 1.0;  // ratio^n: the source's multipole in the target's unit
+    for (int n = 0; n <= p; f *= w < count ? ratio[w] : 0.0, ++n)
+      for (std::size_t c = at(n, -n); c <= at(n, n); ++c) {
+        mr[c * W + w] = w < count ? f * src_re[w][c] : 0.0;
+        mi[c * W + w] = w < count ? f * src_im[w][c] : 0.0;
+      }
+  }
   // irregular harmonics, lane by lane in step (Helgaker et al. Eq. 9.13.81–83): I_0^0 = 1/r,
   // I_m^m = −(2m−1)(x + iy)/r² I_{m−1}^{m−1}, I_{m+1}^m = (2m+1) z/r² I_m^m,
   // I_n^m = ((2n−1) z I_{n−1}^m − ((n−1)² − m²) I_{n−2}^m)/r²
@@ -434,14 +439,15 @@ void m2l_batch(const double* const* src_re, const double* const* src_im, const d
 
 // The children in lanes: L'_j^s(w) += Σ_{k ≥ j, l} L_k^l conj(R_{k−j}^{l−s}(shift_w)).
 CLOG_SIMD_CLONES
-void l2l(const double* p_re, const double* p_im, const double (*shift)[3], int count, int p,
-         double* const* child_re, double* const* child_im) {
+void l2l(const double* p_re, const double* p_im, const double (*shift)[3], double ratio, int count,
+         int p, double* const* child_re, double* const* child_im) {
   constexpr int W = lanes;
   const std::size_t ne = expansion_size(p);
   double* rr = lane_scratch(p, 2);
   double* ri = rr + ne * W;
   shift_harmonics_lanes(shift, count, p, rr, ri);
-  for (int j = 0; j <= p; ++j)
+  double f = ratio;  // ratio^{j+1}: the children's local expansions in their own unit
+  for (int j = 0; j <= p; f *= ratio, ++j)
     for (int s = 0; s <= j; ++s) {
       double sr[W] = {}, si[W] = {};
       for (int k = j; k <= p; ++k) {
@@ -455,7 +461,7 @@ void l2l(const double* p_re, const double* p_im, const double (*shift)[3], int c
           for (int w = 0; w < W; ++w) sr[w] += ar * br[w] + ai * bi[w], si[w] += ai * br[w] - ar * bi[w];
         }
       }
-      for (int w = 0; w < count; ++w) child_re[w][at(j, s)] += sr[w], child_im[w][at(j, s)] += si[w];
+      for (int w = 0; w < count; ++w) child_re[w][at(j, s)] += f * sr[w], child_im[w][at(j, s)] += f * si[w];
     }
 }
 
@@ -467,9 +473,9 @@ void l2l(const double* p_re, const double* p_im, const double (*shift)[3], int c
 // the degree-1 coefficients of L shifted to x_i (L'_j^s = Σ L_k^l conj(R_{k−j}^{l−s})); E = −∇φ =
 // (Re L'_1^1, Im L'_1^1, −L'_1^0).
 CLOG_SIMD_CLONES
-void l2p(const double* l_re, const double* l_im, const double* c, int p, const double* x,
-         const double* y, const double* z, std::size_t n, double* ex, double* ey, double* ez,
-         double* phi) {
+void l2p(const double* l_re, const double* l_im, const double* c, double inv_h, int p,
+         const double* x, const double* y, const double* z, std::size_t n, double* ex, double* ey,
+         double* ez, double* phi) {
   const RegularRecurrence& rec = regular_recurrence();
   thread_local std::vector<double> buffer;
   if (buffer.size() < 14 * n) buffer.resize(14 * n);
@@ -489,7 +495,7 @@ void l2p(const double* l_re, const double* l_im, const double* c, int p, const d
   double* __restrict g1i = g1r + n;
 #pragma omp simd
   for (std::size_t j = 0; j < n; ++j) {
-    dx[j] = x[j] - c[0], dy[j] = y[j] - c[1], dz[j] = z[j] - c[2];
+    dx[j] = (x[j] - c[0]) * inv_h, dy[j] = (y[j] - c[1]) * inv_h, dz[j] = (z[j] - c[2]) * inv_h;
     r2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
     dr[j] = 1.0, di[j] = 0.0;
     ph[j] = g0[j] = g1r[j] = g1i[j] = 0.0;
@@ -547,7 +553,9 @@ void l2p(const double* l_re, const double* l_im, const double* c, int p, const d
       dr[j] = g * (dx[j] * vr - dy[j] * vi), di[j] = g * (dx[j] * vi + dy[j] * vr);
     }
   }
-  for (std::size_t j = 0; j < n; ++j) phi[j] += ph[j], ex[j] += g1r[j], ey[j] += g1i[j], ez[j] -= g0[j];
+  const double inv_h2 = inv_h * inv_h;  // φ in the unit h: 1/h; its gradient: 1/h²
+  for (std::size_t j = 0; j < n; ++j)
+    phi[j] += inv_h * ph[j], ex[j] += inv_h2 * g1r[j], ey[j] += inv_h2 * g1i[j], ez[j] -= inv_h2 * g0[j];
 }
 
 }  // namespace clog::electrostatics::detail

@@ -209,7 +209,7 @@ const Tables& tables() {
 
 CLOG_SIMD_CLONES
 void m2l_rotated_batch(const double* const* src_re, const double* const* src_im, const double (*d)[3],
-                       int count, int p, double* acc) {
+                       const double* ratio, int count, int p, double* acc) {
   const Tables& t = tables();
   const std::size_t ne = expansion_size(p);
   thread_local std::vector<double> buffer;
@@ -238,16 +238,17 @@ void m2l_rotated_batch(const double* const* src_re, const double* const* src_im,
     store(cos_b + i, load(cos_b + j) * load(cos_b + W) - load(sin_b + j) * load(sin_b + W));
     store(sin_b + i, load(sin_b + j) * load(cos_b + W) + load(cos_b + j) * load(sin_b + W));
   }
-  // M̃ = N M as real vectors (degree n at n²: Re X^0, Re X^1, Im X^1, …)
+  // M̃ = N ratio^n M as real vectors (degree n at n²: Re X^0, Re X^1, Im X^1, …), in the target's unit
   for (int w = 0; w < count; ++w) {
     const double* re = src_re[w];
     const double* im = src_im[w];
-    for (int n = 0; n <= p; ++n) {
+    double f = 1.0;
+    for (int n = 0; n <= p; f *= ratio[w], ++n) {
       double* out = u + std::size_t(n) * n * W + w;
-      out[0] = t.scale[n][0] * re[at(n, 0)];
+      out[0] = f * t.scale[n][0] * re[at(n, 0)];
       for (int m = 1; m <= n; ++m) {
-        out[(2 * m - 1) * W] = t.scale[n][m] * re[at(n, m)];
-        out[2 * m * W] = t.scale[n][m] * im[at(n, m)];
+        out[(2 * m - 1) * W] = f * t.scale[n][m] * re[at(n, m)];
+        out[2 * m * W] = f * t.scale[n][m] * im[at(n, m)];
       }
     }
   }

@@ -8,7 +8,8 @@ namespace clog::electrostatics::detail {
 
 /// The same operation as m2l_batch, for up to m2l_lanes sources into one target,
 /// L_k^l += (−1)^k Σ_{n ≤ p−k, m} M_n^m I_{n+k}^{m+l}(d_w) (triangular truncation n + k ≤ p),
-/// d_w = c_L − c_M(w), reading the sources' m ≥ 0 coefficients only. Each source is rotated so
+/// d_w = c_L − c_M(w) and the units of fmm_expansions.hpp (d_w in the target's unit, ratio[w] =
+/// h_M(w)/h_L), reading the sources' m ≥ 0 coefficients only. Each source is rotated so
 /// that d_w lies on +z (where only I_j^0 = j!/|d|^{j+1} survives and the translation is diagonal
 /// in m), translated, and rotated back: rotation about z is a phase e^{imγ}; rotation about y by
 /// β is the fixed rotation G (y axis onto z), a rotation about z by β and G⁻¹, whose matrices
@@ -18,7 +19,7 @@ namespace clog::electrostatics::detail {
 /// real coefficients of m2l_lanes each, zeroed by the caller), so that the lanes are summed and
 /// converted once per target by m2l_rotated_finish rather than per batch.
 void m2l_rotated_batch(const double* const* sources_re, const double* const* sources_im,
-                       const double (*d)[3], int count, int p, double* acc);
+                       const double (*d)[3], const double* ratio, int count, int p, double* acc);
 /// L_k^l += the lanes of acc summed, converted back from the real Racah form (orders ≤ p).
 void m2l_rotated_finish(const double* acc, int p, double* l_re, double* l_im);
 

@@ -204,6 +204,28 @@ TEST_CASE("FMM hard case: 1e5 charges in a cluster 1000 times smaller than the b
   CHECK(testing::relative_l2_error(sample_E, sample_ref) <= accuracy);
 }
 
+TEST_CASE("FMM hard case: a cluster 1e-9 of the box (cells at depth 30) stays finite and accurate") {
+  // 3000 charges in a cube of 0.1 pm inside 3000 spread over 100 μm: the tree is refined to
+  // cells 1e-9 of the root, where expansions in absolute lengths under- and overflow at order
+  // 30 (M_n ~ h^n, I_n ~ n!/d^{n+1}); each cell's expansions are kept in its own unit.
+  Rng rng(8);
+  Charges c;
+  for (int i = 0; i < 3000; ++i) {
+    c.x.emplace_back(rng.uniform(0, 1e-4), rng.uniform(0, 1e-4), rng.uniform(0, 1e-4));
+    c.q.push_back(rng.uniform(-1e-15, 1e-15));
+  }
+  for (int i = 0; i < 3000; ++i) {
+    c.x.emplace_back(5e-5 + rng.uniform(0, 1e-13), 5e-5 + rng.uniform(0, 1e-13), 5e-5 + rng.uniform(0, 1e-13));
+    c.q.push_back(rng.uniform(-1e-15, 1e-15));
+  }
+  for (const double accuracy : {1e-6, 1e-10}) {
+    INFO("requested " << accuracy);
+    const Result r = fmm_against_direct(c, {.permittivity = eps, .accuracy = accuracy, .leaf_size = 16});
+    CHECK(r.field_error <= accuracy);  // issue 4: the request held (measured 4e-8, 4e-12)
+    CHECK(r.potential_error <= accuracy);
+  }
+}
+
 TEST_CASE("FMM tree reuse: kept within the reuse distance with the accuracy held, rebuilt beyond") {
   Rng rng(9);
   Charges c = cylinder_surface(3000, rng);

@@ -15,8 +15,10 @@ using namespace clog::electrostatics::detail;
 
 namespace {
 
-// Eight source cells of 20 charges each in a cube of half edge 0.5 about the origin, their
-// multipoles about it (P2M) and, for each, a target centre at displacement d[w] (|d| ≥ 2.5).
+// Eight source cells of 20 charges each in a cube of half edge h_source = 0.5 about the origin,
+// their multipoles about it (P2M, in the unit h_source) and, for each, a target centre at
+// displacement d[w] (|d| ≥ 2.5); the targets' expansions are in the unit h_target = 0.3.
+constexpr double h_source = 0.5, h_target = 0.3;
 struct Sources {
   std::vector<std::vector<double>> x, y, z, q, m_re, m_im;
   double d[m2l_lanes][3];
@@ -29,7 +31,7 @@ Sources make_sources(int p, Rng& rng) {
     std::vector<double> x(20), y(20), z(20), q(20), re(expansion_size(p), 0.0), im(expansion_size(p), 0.0);
     for (int j = 0; j < 20; ++j)
       x[j] = rng.uniform(-0.5, 0.5), y[j] = rng.uniform(-0.5, 0.5), z[j] = rng.uniform(-0.5, 0.5), q[j] = rng.uniform(-1, 1);
-    p2m(x.data(), y.data(), z.data(), q.data(), 20, origin, p, re.data(), im.data());
+    p2m(x.data(), y.data(), z.data(), q.data(), 20, origin, 1.0 / h_source, p, re.data(), im.data());
     fill_negative(p, re.data(), im.data());
     s.x.push_back(x), s.y.push_back(y), s.z.push_back(z), s.q.push_back(q), s.m_re.push_back(re), s.m_im.push_back(im);
     // along +z and −z (the rotation's degenerate frames), then general directions
@@ -48,6 +50,11 @@ TEST_CASE("M2L by rotation equals the direct contraction and converges to the ex
     INFO("order " << p);
     const Sources s = make_sources(p, rng);
     const std::size_t ne = expansion_size(p);
+    double ratio[m2l_lanes], d_unit[m2l_lanes][3];  // h_source / h_target, d / h_target
+    for (int w = 0; w < m2l_lanes; ++w) {
+      ratio[w] = h_source / h_target;
+      for (int a = 0; a < 3; ++a) d_unit[w][a] = s.d[w][a] / h_target;
+    }
     const double* src_re[m2l_lanes];
     const double* src_im[m2l_lanes];
     for (int w = 0; w < m2l_lanes; ++w) src_re[w] = s.m_re[w].data(), src_im[w] = s.m_im[w].data();
@@ -55,8 +62,8 @@ TEST_CASE("M2L by rotation equals the direct contraction and converges to the ex
       // each source into its own target: compare lane by lane
       for (int w = 0; w < count; ++w) {
         std::vector<double> a_re(ne, 0.0), a_im(ne, 0.0), b_re(ne, 0.0), b_im(ne, 0.0), acc(ne * m2l_lanes, 0.0);
-        m2l_batch(&src_re[w], &src_im[w], &s.d[w], 1, p, a_re.data(), a_im.data());
-        m2l_rotated_batch(&src_re[w], &src_im[w], &s.d[w], 1, p, acc.data());
+        m2l_batch(&src_re[w], &src_im[w], &d_unit[w], &ratio[w], 1, p, a_re.data(), a_im.data());
+        m2l_rotated_batch(&src_re[w], &src_im[w], &d_unit[w], &ratio[w], 1, p, acc.data());
         m2l_rotated_finish(acc.data(), p, b_re.data(), b_im.data());
         // compared in Racah normalisation, L_n^m / sqrt((n+m)!(n−m)!), the size of each term's
         // contribution to φ (the raw coefficients of one degree span factorials: round-off of
@@ -80,13 +87,13 @@ TEST_CASE("M2L by rotation equals the direct contraction and converges to the ex
       std::vector<double> l_re(ne, 0.0), l_im(ne, 0.0), acc(ne * m2l_lanes, 0.0);
       double d[m2l_lanes][3];
       for (int w = 0; w < count; ++w)
-        for (int a = 0; a < 3; ++a) d[w][a] = s.d[0][a];  // every source cell at the same place
-      m2l_rotated_batch(src_re, src_im, d, count, p, acc.data());
+        for (int a = 0; a < 3; ++a) d[w][a] = d_unit[0][a];  // every source cell at the same place
+      m2l_rotated_batch(src_re, src_im, d, ratio, count, p, acc.data());
       m2l_rotated_finish(acc.data(), p, l_re.data(), l_im.data());
       fill_negative(p, l_re.data(), l_im.data());
       const double target[3] = {s.d[0][0] + 0.2, s.d[0][1] - 0.1, s.d[0][2] + 0.15};
       double ex = 0, ey = 0, ez = 0, phi = 0;
-      l2p(l_re.data(), l_im.data(), s.d[0], p, &target[0], &target[1], &target[2], 1, &ex, &ey, &ez, &phi);
+      l2p(l_re.data(), l_im.data(), s.d[0], 1.0 / h_target, p, &target[0], &target[1], &target[2], 1, &ex, &ey, &ez, &phi);
       double exact_phi = 0.0;
       Vec3 exact_e = Vec3::Zero();
       for (int w = 0; w < count; ++w)
