@@ -1,4 +1,5 @@
 #include "fmm_expansions.hpp"
+#include "simd_clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,13 +10,6 @@
 #define CLOG_M2L_AVX512 1
 #endif
 
-// Function multiversioning: the library is built for the baseline ISA; the lane loops below are
-// compiled also for AVX2 and AVX-512 and the best one is picked at load time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define CLOG_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CLOG_SIMD_CLONES
-#endif
 
 namespace clog::electrostatics::detail {
 
@@ -118,61 +112,40 @@ double* lane_scratch(int p, int arrays) {
 }
 }  // namespace
 
-// Row by row (n) of each column m, all charges of the cell at once (vectorised over the charges,
-// each row summed by a SIMD reduction): M_n^m += Σ_j q_j conj(R_n^m(y_j − c)), with two rows of
-// R per charge kept (the recurrence R_n^m = a z R_{n−1}^m − f r² R_{n−2}^m) and R_m^m · q_j.
-CLOG_SIMD_CLONES
-void p2m(const double* x, const double* y, const double* z, const double* q, std::size_t n,
-         const double* c, double inv_h, int p, double* m_re, double* m_im) {
+namespace {
+/// The regular harmonics of n points row by row: for each column m = 0 … p and row k = m … p,
+/// calls row(k, m, re, im) with R_k^m of all points (arrays of n; the recurrences of Helgaker
+/// et al. Eq. 9.13.78–80, vectorised over the points, two rows per point kept). dx … r2: the
+/// points (and |·|²); dr, di: R_0^0 of each point on entry (1, or a charge), overwritten;
+/// rows: scratch for 4n values.
+template <class Row>
+[[gnu::always_inline]] inline void regular_rows(const double* __restrict dx, const double* __restrict dy,
+                                                const double* __restrict dz, const double* __restrict r2,
+                                                std::size_t n, int p, double* __restrict dr,
+                                                double* __restrict di, double* __restrict rows, Row&& row) {
   const RegularRecurrence& rec = regular_recurrence();
-  thread_local std::vector<double> buffer;
-  if (buffer.size() < 10 * n) buffer.resize(10 * n);
-  double* __restrict dx = buffer.data();
-  double* __restrict dy = dx + n;
-  double* __restrict dz = dy + n;
-  double* __restrict r2 = dz + n;
-  double* __restrict dr = r2 + n;  // q R_m^m
-  double* __restrict di = dr + n;
-  double* __restrict ar = di + n;  // two rows of the column
-  double* __restrict ai = ar + n;
-  double* __restrict br = ai + n;
-  double* __restrict bi = br + n;
-#pragma omp simd
-  for (std::size_t j = 0; j < n; ++j) {
-    dx[j] = (x[j] - c[0]) * inv_h, dy[j] = (y[j] - c[1]) * inv_h, dz[j] = (z[j] - c[2]) * inv_h;
-    r2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
-    dr[j] = q[j], di[j] = 0.0;
-  }
   for (int m = 0; m <= p; ++m) {
-    double sr = 0.0, si = 0.0;  // row n = m: q R_m^m; row m + 1: z q R_m^m
-#pragma omp simd reduction(+ : sr, si)
-    for (std::size_t j = 0; j < n; ++j) sr += dr[j], si += di[j];
-    m_re[at(m, m)] += sr, m_im[at(m, m)] -= si;
+    row(m, m, static_cast<const double*>(dr), static_cast<const double*>(di));  // R_m^m
+    double* p1r = rows;  // row k − 1
+    double* p1i = rows + n;
+    double* p2r = rows + 2 * n;  // row k − 2, overwritten by row k
+    double* p2i = rows + 3 * n;
     if (m + 1 <= p) {
-      sr = 0.0, si = 0.0;
-#pragma omp simd reduction(+ : sr, si)
+#pragma omp simd
       for (std::size_t j = 0; j < n; ++j) {
-        br[j] = dr[j], bi[j] = di[j];  // b: row n − 2, a: row n − 1
-        ar[j] = dz[j] * dr[j], ai[j] = dz[j] * di[j];
-        sr += ar[j], si += ai[j];
+        p2r[j] = dr[j], p2i[j] = di[j];
+        p1r[j] = dz[j] * dr[j], p1i[j] = dz[j] * di[j];  // R_{m+1}^m = z R_m^m
       }
-      m_re[at(m + 1, m)] += sr, m_im[at(m + 1, m)] -= si;
+      row(m + 1, m, static_cast<const double*>(p1r), static_cast<const double*>(p1i));
     }
-    double* p1r = ar;  // row n − 1
-    double* p1i = ai;
-    double* p2r = br;  // row n − 2, overwritten by row n
-    double* p2i = bi;
     for (int k = m + 2; k <= p; ++k) {
       const double a = rec.a[k][m], f = rec.f[k][m];
-      sr = 0.0, si = 0.0;
-#pragma omp simd reduction(+ : sr, si)
+#pragma omp simd
       for (std::size_t j = 0; j < n; ++j) {
-        const double vr = a * dz[j] * p1r[j] - f * r2[j] * p2r[j];
-        const double vi = a * dz[j] * p1i[j] - f * r2[j] * p2i[j];
-        p2r[j] = vr, p2i[j] = vi;
-        sr += vr, si += vi;
+        p2r[j] = a * dz[j] * p1r[j] - f * r2[j] * p2r[j];
+        p2i[j] = a * dz[j] * p1i[j] - f * r2[j] * p2i[j];
       }
-      m_re[at(k, m)] += sr, m_im[at(k, m)] -= si;
+      row(k, m, static_cast<const double*>(p2r), static_cast<const double*>(p2i));
       std::swap(p1r, p2r), std::swap(p1i, p2i);
     }
     const double g = -1.0 / (2.0 * (m + 1));  // R_{m+1}^{m+1} = −(x + iy)/(2m + 2) R_m^m
@@ -182,6 +155,42 @@ void p2m(const double* x, const double* y, const double* z, const double* q, std
       dr[j] = g * (dx[j] * vr - dy[j] * vi), di[j] = g * (dx[j] * vi + dy[j] * vr);
     }
   }
+}
+
+/// The points relative to c in the unit h, their |·|², and R_0^0 = `start` (per point, or 1).
+struct Points {
+  double *dx, *dy, *dz, *r2, *dr, *di, *rows;
+};
+Points relative_points(const double* x, const double* y, const double* z, const double* start,
+                       std::size_t n, const double* c, double inv_h, std::vector<double>& buffer,
+                       std::size_t extra) {
+  if (buffer.size() < (10 + extra) * n) buffer.resize((10 + extra) * n);
+  Points pt{buffer.data(), buffer.data() + n, buffer.data() + 2 * n, buffer.data() + 3 * n,
+            buffer.data() + 4 * n, buffer.data() + 5 * n, buffer.data() + 6 * n};
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    pt.dx[j] = (x[j] - c[0]) * inv_h, pt.dy[j] = (y[j] - c[1]) * inv_h, pt.dz[j] = (z[j] - c[2]) * inv_h;
+    pt.r2[j] = pt.dx[j] * pt.dx[j] + pt.dy[j] * pt.dy[j] + pt.dz[j] * pt.dz[j];
+    pt.dr[j] = start ? start[j] : 1.0, pt.di[j] = 0.0;
+  }
+  return pt;
+}
+}  // namespace
+
+// All charges of the cell at once: M_n^m += Σ_j q_j conj(R_n^m(y_j − c)), each row of q R summed
+// by a SIMD reduction.
+CLOG_SIMD_CLONES
+void p2m(const double* x, const double* y, const double* z, const double* q, std::size_t n,
+         const double* c, double inv_h, int p, double* m_re, double* m_im) {
+  thread_local std::vector<double> buffer;
+  const Points pt = relative_points(x, y, z, q, n, c, inv_h, buffer, 0);
+  regular_rows(pt.dx, pt.dy, pt.dz, pt.r2, n, p, pt.dr, pt.di, pt.rows,
+               [&](int k, int m, const double* re, const double* im) {
+                 double sr = 0.0, si = 0.0;
+#pragma omp simd reduction(+ : sr, si)
+                 for (std::size_t j = 0; j < n; ++j) sr += re[j], si += im[j];
+                 m_re[at(k, m)] += sr, m_im[at(k, m)] -= si;
+               });
 }
 
 namespace {
@@ -465,8 +474,8 @@ void l2l(const double* p_re, const double* p_im, const double (*shift)[3], doubl
     }
 }
 
-// Like P2M, row by row (n) of each column m of R_n^m(x_i − c), all targets of the cell at once.
-// With the m < 0 terms folded onto m ≥ 0 by X_n^{−m} = (−1)^m conj(X_n^m), each R_n^m adds
+// Like P2M, row by row of each column of R_n^m(x_i − c), all targets of the cell at once. With
+// the m < 0 terms folded onto m ≥ 0 by X_n^{−m} = (−1)^m conj(X_n^m), each R_n^m adds
 //   φ += w_m Re(L_n^m conj(R_n^m)),                 w_0 = 1, w_{m>0} = 2,
 //   L'_1^0 += w_m Re(L_{n+1}^m conj(R_n^m)),
 //   L'_1^1 += L_{n+1}^{m+1} conj(R_n^m) − [m ≥ 1] conj(L_{n+1}^{m−1}) R_n^m,
@@ -476,83 +485,30 @@ CLOG_SIMD_CLONES
 void l2p(const double* l_re, const double* l_im, const double* c, double inv_h, int p,
          const double* x, const double* y, const double* z, std::size_t n, double* ex, double* ey,
          double* ez, double* phi) {
-  const RegularRecurrence& rec = regular_recurrence();
   thread_local std::vector<double> buffer;
-  if (buffer.size() < 14 * n) buffer.resize(14 * n);
-  double* __restrict dx = buffer.data();
-  double* __restrict dy = dx + n;
-  double* __restrict dz = dy + n;
-  double* __restrict r2 = dz + n;
-  double* __restrict dr = r2 + n;  // R_m^m
-  double* __restrict di = dr + n;
-  double* __restrict ar = di + n;  // two rows of the column
-  double* __restrict ai = ar + n;
-  double* __restrict br = ai + n;
-  double* __restrict bi = br + n;
-  double* __restrict ph = bi + n;  // the sums φ, L'_1^0, L'_1^1
+  const Points pt = relative_points(x, y, z, nullptr, n, c, inv_h, buffer, 4);
+  double* __restrict ph = pt.rows + 4 * n;  // the sums φ, L'_1^0, L'_1^1 of each target
   double* __restrict g0 = ph + n;
   double* __restrict g1r = g0 + n;
   double* __restrict g1i = g1r + n;
+  std::fill(ph, ph + 4 * n, 0.0);
+  regular_rows(pt.dx, pt.dy, pt.dz, pt.r2, n, p, pt.dr, pt.di, pt.rows,
+               [&](int k, int m, const double* vr, const double* vi) {
+                 const double wm = m == 0 ? 1.0 : 2.0;
+                 const double lr = l_re[at(k, m)], li = l_im[at(k, m)];
+                 const bool up = k + 1 <= p;
+                 const double ur = up ? l_re[at(k + 1, m)] : 0.0, ui = up ? l_im[at(k + 1, m)] : 0.0;
+                 const double sr = up ? l_re[at(k + 1, m + 1)] : 0.0, si = up ? l_im[at(k + 1, m + 1)] : 0.0;
+                 const double tr = up && m >= 1 ? l_re[at(k + 1, m - 1)] : 0.0;
+                 const double ti = up && m >= 1 ? l_im[at(k + 1, m - 1)] : 0.0;
 #pragma omp simd
-  for (std::size_t j = 0; j < n; ++j) {
-    dx[j] = (x[j] - c[0]) * inv_h, dy[j] = (y[j] - c[1]) * inv_h, dz[j] = (z[j] - c[2]) * inv_h;
-    r2[j] = dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j];
-    dr[j] = 1.0, di[j] = 0.0;
-    ph[j] = g0[j] = g1r[j] = g1i[j] = 0.0;
-  }
-  // the contributions of one row R_n^m = (vr, vi) of target j
-  auto add_row = [&](int nn, int m, double wm) {
-    const double lr = l_re[at(nn, m)], li = l_im[at(nn, m)];
-    const bool up = nn + 1 <= p;
-    const double ur = up ? l_re[at(nn + 1, m)] : 0.0, ui = up ? l_im[at(nn + 1, m)] : 0.0;
-    const double sr = up ? l_re[at(nn + 1, m + 1)] : 0.0, si = up ? l_im[at(nn + 1, m + 1)] : 0.0;
-    const double tr = up && m >= 1 ? l_re[at(nn + 1, m - 1)] : 0.0, ti = up && m >= 1 ? l_im[at(nn + 1, m - 1)] : 0.0;
-    return [=](double vr, double vi, std::size_t j) {
-      ph[j] += wm * (lr * vr + li * vi);
-      g0[j] += wm * (ur * vr + ui * vi);
-      g1r[j] += sr * vr + si * vi - (tr * vr + ti * vi);
-      g1i[j] += si * vr - sr * vi - (tr * vi - ti * vr);
-    };
-  };
-  for (int m = 0; m <= p; ++m) {
-    const double wm = m == 0 ? 1.0 : 2.0;
-    {
-      const auto add = add_row(m, m, wm);
-#pragma omp simd
-      for (std::size_t j = 0; j < n; ++j) add(dr[j], di[j], j);
-    }
-    if (m + 1 <= p) {
-      const auto add = add_row(m + 1, m, wm);
-#pragma omp simd
-      for (std::size_t j = 0; j < n; ++j) {
-        br[j] = dr[j], bi[j] = di[j];
-        ar[j] = dz[j] * dr[j], ai[j] = dz[j] * di[j];
-        add(ar[j], ai[j], j);
-      }
-    }
-    double* p1r = ar;
-    double* p1i = ai;
-    double* p2r = br;
-    double* p2i = bi;
-    for (int k = m + 2; k <= p; ++k) {
-      const double a = rec.a[k][m], f = rec.f[k][m];
-      const auto add = add_row(k, m, wm);
-#pragma omp simd
-      for (std::size_t j = 0; j < n; ++j) {
-        const double vr = a * dz[j] * p1r[j] - f * r2[j] * p2r[j];
-        const double vi = a * dz[j] * p1i[j] - f * r2[j] * p2i[j];
-        p2r[j] = vr, p2i[j] = vi;
-        add(vr, vi, j);
-      }
-      std::swap(p1r, p2r), std::swap(p1i, p2i);
-    }
-    const double g = -1.0 / (2.0 * (m + 1));
-#pragma omp simd
-    for (std::size_t j = 0; j < n; ++j) {
-      const double vr = dr[j], vi = di[j];
-      dr[j] = g * (dx[j] * vr - dy[j] * vi), di[j] = g * (dx[j] * vi + dy[j] * vr);
-    }
-  }
+                 for (std::size_t j = 0; j < n; ++j) {
+                   ph[j] += wm * (lr * vr[j] + li * vi[j]);
+                   g0[j] += wm * (ur * vr[j] + ui * vi[j]);
+                   g1r[j] += sr * vr[j] + si * vi[j] - (tr * vr[j] + ti * vi[j]);
+                   g1i[j] += si * vr[j] - sr * vi[j] - (tr * vi[j] - ti * vr[j]);
+                 }
+               });
   const double inv_h2 = inv_h * inv_h;  // φ in the unit h: 1/h; its gradient: 1/h²
   for (std::size_t j = 0; j < n; ++j)
     phi[j] += inv_h * ph[j], ex[j] += inv_h2 * g1r[j], ey[j] += inv_h2 * g1i[j], ez[j] -= inv_h2 * g0[j];

@@ -11,14 +11,8 @@
 
 #include "clog/core/error.hpp"
 #include "fmm_expansions.hpp"
+#include "simd_clones.hpp"
 
-// Function multiversioning as in fmm_expansions.cpp: the lane loops are compiled also for AVX2
-// and AVX-512 and the best one is picked at load time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define CLOG_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CLOG_SIMD_CLONES
-#endif
 
 namespace clog::electrostatics::detail {
 
@@ -31,7 +25,9 @@ inline std::size_t at(int n, int m) { return std::size_t(n * n + n + m); }
 using Complex = std::complex<double>;
 
 /// The eight lanes as one vector (GCC/Clang vector extension: one zmm register in the AVX-512
-/// clone), loaded from and stored to lane-minor arrays.
+/// clone), loaded from and stored to lane-minor arrays. The helpers are always inlined, so the
+/// vector never crosses a call (GCC's -Wpsabi note on returning it does not apply).
+#pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Lanes __attribute__((vector_size(W * sizeof(double))));
 [[gnu::always_inline]] inline Lanes load(const double* p) {
   Lanes v;
