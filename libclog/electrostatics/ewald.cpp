@@ -50,71 +50,60 @@ void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<
     E += qj * (erfc_term + two_alpha_over_sqrt_pi * std::exp(-alpha * alpha * r2)) / r2 * d;
   };
 
-  // With at least 3 cells of edge >= r_c per axis, only the 27 neighbouring cells can hold
-  // partners, each at its minimum image: O(N) work per charge instead of O(N).
-  int ncell[3];
-  bool use_cells = true;
+  // Cell lists: n_a = max(1, ⌊L_a / r_c⌋) cells per axis of edge e_a = L_a / n_a, positions
+  // wrapped into the box. A partner image within r_c of charge i lies in the cells i's cell ± s_a,
+  // s_a = ⌈r_c / e_a⌉ (1 unless L_a < r_c), counted without wrapping: each such (cell, number of
+  // wraps w_a) is one image region, the partner at x_j + w L. With fewer than three cells on an
+  // axis (the paper's 30 × 40 μm cross-section at r_c = 15 μm) a cell is visited as several
+  // distinct images, so r_c may exceed L/2; the work stays O(N) per evaluation.
+  int ncell[3], reach[3];
   for (int a = 0; a < 3; ++a) {
-    ncell[a] = int(std::floor(L[a] / r_cut_));
-    use_cells = use_cells && ncell[a] >= 3;
+    ncell[a] = std::max(1, int(std::floor(L[a] / r_cut_)));
+    reach[a] = std::max(1, int(std::ceil(r_cut_ / (L[a] / ncell[a]) - 1e-12)));
   }
-  if (use_cells) {
-    const std::size_t cells = std::size_t(ncell[0]) * ncell[1] * ncell[2];
-    auto& [cell_of, order, start, fill] = scratch_;  // reused across calls: no allocation once grown
-    cell_of.resize(n);
-    order.resize(n);
-    start.assign(cells + 1, 0);
-    auto coordinate = [&](double x, int a) {
-      const double u = x / L[a] - std::floor(x / L[a]);  // in [0, 1)
-      return std::min(int(u * ncell[a]), ncell[a] - 1);
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-      const int cx = coordinate(c.position[i][0], 0), cy = coordinate(c.position[i][1], 1),
-                cz = coordinate(c.position[i][2], 2);
-      cell_of[i] = std::uint32_t((cz * ncell[1] + cy) * ncell[0] + cx);
-      ++start[cell_of[i] + 1];
+  const std::size_t cells = std::size_t(ncell[0]) * ncell[1] * ncell[2];
+  auto& [cell_of, order, start, fill] = scratch_;  // reused across calls: no allocation once grown
+  cell_of.resize(n);
+  order.resize(n);
+  wrapped_.resize(n);
+  start.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    int cc[3];
+    for (int a = 0; a < 3; ++a) {
+      const double u = c.position[i][a] - L[a] * std::floor(c.position[i][a] / L[a]);  // in [0, L)
+      wrapped_[i][a] = u;
+      cc[a] = std::min(int(u / L[a] * ncell[a]), ncell[a] - 1);
     }
-    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    fill.assign(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = std::uint32_t(i);
-    parallel_for(n, 64, [&](std::size_t i) {
-      const int c0 = int(cell_of[i] % ncell[0]), c1 = int(cell_of[i] / ncell[0] % ncell[1]),
-                c2 = int(cell_of[i] / ncell[0] / ncell[1]);
-      Vec3 E = Vec3::Zero();
-      double phi = 0.0;
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int cell = (((c2 + dz + ncell[2]) % ncell[2]) * ncell[1] + (c1 + dy + ncell[1]) % ncell[1]) *
-                                 ncell[0] + (c0 + dx + ncell[0]) % ncell[0];
-            for (std::uint32_t k = start[cell]; k < start[cell + 1]; ++k) {
-              const std::uint32_t j = order[k];
-              Vec3 d = c.position[i] - c.position[j];
-              for (int a = 0; a < 3; ++a) d[a] -= L[a] * std::nearbyint(d[a] / L[a]);
-              add_pair(d, c.charge[j], E, phi);
-            }
-          }
-      field[i] = E;
-      if (!potential.empty()) potential[i] = phi;
-    });
-    return;
+    cell_of[i] = std::uint32_t((cc[2] * ncell[1] + cc[1]) * ncell[0] + cc[0]);
+    ++start[cell_of[i] + 1];
   }
-
-  int images[3];
-  for (int a = 0; a < 3; ++a) images[a] = int(std::ceil(r_cut_ / L[a]));
-  // Otherwise every image within r_c of every charge (no minimum image, so r_c may exceed L/2).
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  fill.assign(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = std::uint32_t(i);
+  // floor division: the cell index and the number of wraps of an unwrapped cell coordinate
+  auto wrap = [](int raw, int count, int& cell) {
+    const int w = raw >= 0 ? raw / count : -((-raw + count - 1) / count);
+    cell = raw - w * count;
+    return w;
+  };
   parallel_for(n, 64, [&](std::size_t i) {
+    const int c0 = int(cell_of[i] % ncell[0]), c1 = int(cell_of[i] / ncell[0] % ncell[1]),
+              c2 = int(cell_of[i] / ncell[0] / ncell[1]);
+    const Vec3& xi = wrapped_[i];
     Vec3 E = Vec3::Zero();
     double phi = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      Vec3 d0 = c.position[i] - c.position[j];
-      for (int a = 0; a < 3; ++a) d0[a] -= L[a] * std::nearbyint(d0[a] / L[a]);
-      for (int nx = -images[0]; nx <= images[0]; ++nx)
-        for (int ny = -images[1]; ny <= images[1]; ++ny)
-          for (int nz = -images[2]; nz <= images[2]; ++nz) {
-            add_pair(d0 + Vec3(nx * L[0], ny * L[1], nz * L[2]), c.charge[j], E, phi);
+    for (int dz = -reach[2]; dz <= reach[2]; ++dz)
+      for (int dy = -reach[1]; dy <= reach[1]; ++dy)
+        for (int dx = -reach[0]; dx <= reach[0]; ++dx) {
+          int k0, k1, k2;
+          const Vec3 shift(wrap(c0 + dx, ncell[0], k0) * L[0], wrap(c1 + dy, ncell[1], k1) * L[1],
+                           wrap(c2 + dz, ncell[2], k2) * L[2]);
+          const std::size_t cell = (std::size_t(k2) * ncell[1] + k1) * ncell[0] + k0;
+          for (std::uint32_t k = start[cell]; k < start[cell + 1]; ++k) {
+            const std::uint32_t j = order[k];
+            add_pair(xi - wrapped_[j] - shift, c.charge[j], E, phi);
           }
-    }
+        }
     field[i] = E;
     if (!potential.empty()) potential[i] = phi;
   });

@@ -47,8 +47,10 @@ class Ewald final : public FieldSolver {
  private:
   EwaldParams params_;
   double alpha_, r_cut_, k_max_;
-  // Cell-list scratch of real_space_sum (cell of each charge, charges by cell, cell starts, fill).
+  // Cell-list scratch of real_space_sum (cell of each charge, charges by cell, cell starts, fill)
+  // and the positions wrapped into the box.
   mutable std::array<std::vector<std::uint32_t>, 4> scratch_;
+  mutable std::vector<Vec3> wrapped_;
 };
 
 }  // namespace clog::electrostatics
