@@ -73,18 +73,6 @@ constexpr int lanes = 8;
   }
 }
 
-/// Loads up to eight points relative to c into lanes (idle lanes: the centre itself, scale 0).
-[[gnu::always_inline]] inline int load_lanes(const double* x, const double* y, const double* z, const double* q, std::size_t j0,
-               std::size_t n, const double* c, double* lx, double* ly, double* lz, double* lq) {
-  const int count = int(std::min<std::size_t>(lanes, n - j0));
-  for (int w = 0; w < lanes; ++w) {
-    const bool on = w < count;
-    lx[w] = on ? x[j0 + w] - c[0] : 0.0, ly[w] = on ? y[j0 + w] - c[1] : 0.0;
-    lz[w] = on ? z[j0 + w] - c[2] : 0.0, lq[w] = on ? (q ? q[j0 + w] : 1.0) : 0.0;
-  }
-  return count;
-}
-
 /// The coefficients of the recurrence R_n^m = a_nm z R_{n−1}^m − f_nm r² R_{n−2}^m (Helgaker et al.
 /// Eq. 9.13.80): f_nm = 1/((n + m)(n − m)), a_nm = (2n − 1) f_nm, for n ≥ m + 2, n ≤ 41.
 struct RegularRecurrence {
@@ -110,9 +98,7 @@ double* lane_scratch(int p, int arrays) {
   if (buffer.size() < size) buffer.resize(size);
   return buffer.data();
 }
-}  // namespace
 
-namespace {
 /// The regular harmonics of n points row by row: for each column m = 0 … p and row k = m … p,
 /// calls row(k, m, re, im) with R_k^m of all points (arrays of n; the recurrences of Helgaker
 /// et al. Eq. 9.13.78–80, vectorised over the points, two rows per point kept). dx … r2: the
