@@ -13,7 +13,6 @@
 #include "fmm_expansions.hpp"
 #include "simd_clones.hpp"
 
-
 namespace clog::electrostatics::detail {
 
 namespace {
