@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <vector>
 
 #include <fftw3.h>
 #include <fmt/format.h>
 
 #include "clog/core/error.hpp"
+#include "clog/core/parallel.hpp"
 #include "clog/core/units.hpp"
 
 namespace clog::electrostatics {
@@ -48,6 +50,7 @@ struct ParticleMeshEwald::Fft {
   std::vector<std::complex<double>> grid;
   std::vector<double> influence;  // C(m) |b(m)|², the reciprocal-space kernel on the grid
   std::vector<int> base;          // per charge and axis: grid index of spline weight 0
+  std::vector<std::uint32_t> cell;  // per charge, axis and weight j: the wrapped index of base − j
   std::vector<double> W, dW;      // per charge and axis: the p spline weights and derivatives
   fftw_plan forward = nullptr, backward = nullptr;
   ~Fft() {
@@ -145,9 +148,11 @@ void ParticleMeshEwald::compute(const ChargeSet& c, std::span<Vec3> field, std::
   const auto& K = grid_;
   // Spline weights of every charge: base grid index and p weights (and derivatives) per axis.
   auto& base = f.base;  // reused across calls
+  auto& cell = f.cell;
   auto& W = f.W;
   auto& dW = f.dW;
   base.resize(3 * n);
+  cell.resize(3 * n * p);
   W.resize(3 * n * p);
   dW.resize(3 * n * p);
   for (std::size_t i = 0; i < n; ++i)
@@ -157,43 +162,55 @@ void ParticleMeshEwald::compute(const ChargeSet& c, std::span<Vec3> field, std::
       const double fl = std::floor(u);
       base[3 * i + a] = int(fl);
       bspline(u - fl, p, &W[(3 * i + a) * p], &dW[(3 * i + a) * p]);
+      for (int j = 0; j < p; ++j) {  // the grid point of weight j: base − j, wrapped (no division below)
+        const int k = int(fl) - j;
+        cell[(3 * i + a) * p + j] = std::uint32_t(k < 0 ? k + K[a] : k);
+      }
     }
-  auto index = [&](int kx, int ky, int kz) {
-    auto wrap = [](int k, int n_) { return ((k % n_) + n_) % n_; };
-    return (std::size_t(wrap(kz, K[2])) * K[1] + wrap(ky, K[1])) * K[0] + wrap(kx, K[0]);
-  };
+  const std::size_t row = std::size_t(K[0]), plane = std::size_t(K[0]) * K[1];
   // Spread: Q(k) = Σ_i q_i Π_a M_p(u_ia − k_a), the grid point of weight j being base − j.
   std::fill(f.grid.begin(), f.grid.end(), 0.0);
+  double* Q = reinterpret_cast<double*>(f.grid.data());  // interleaved re, im: Q[2k] = Re
   for (std::size_t i = 0; i < n; ++i) {
     const double* wx = &W[(3 * i) * p], *wy = &W[(3 * i + 1) * p], *wz = &W[(3 * i + 2) * p];
-    for (int jz = 0; jz < p; ++jz)
-      for (int jy = 0; jy < p; ++jy)
-        for (int jx = 0; jx < p; ++jx)
-          f.grid[index(base[3 * i] - jx, base[3 * i + 1] - jy, base[3 * i + 2] - jz)] +=
-              c.charge[i] * wx[jx] * wy[jy] * wz[jz];
+    const std::uint32_t *cx = &cell[(3 * i) * p], *cy = &cell[(3 * i + 1) * p], *cz = &cell[(3 * i + 2) * p];
+    for (int jz = 0; jz < p; ++jz) {
+      const double qz = c.charge[i] * wz[jz];
+      for (int jy = 0; jy < p; ++jy) {
+        const double qzy = qz * wy[jy];
+        double* line = Q + 2 * (cz[jz] * plane + cy[jy] * row);
+        for (int jx = 0; jx < p; ++jx) line[2 * cx[jx]] += qzy * wx[jx];
+      }
+    }
   }
   // Convolve with the kernel: Ψ = F⁺[ C |b|² F⁻[Q] ].
   fftw_execute(f.forward);
   for (std::size_t k = 0; k < f.grid.size(); ++k) f.grid[k] *= f.influence[k];
   fftw_execute(f.backward);
-  // Interpolate back: φ_i = Σ_k W_i(k) Ψ(k), E_i = −Σ_k ∇W_i(k) Ψ(k).
-  for (std::size_t i = 0; i < n; ++i) {
+  // Interpolate back: φ_i = Σ_k W_i(k) Ψ(k), E_i = −Σ_k ∇W_i(k) Ψ(k) (each charge on its own).
+  parallel_for(n, 256, [&](std::size_t i) {
     const double* wx = &W[(3 * i) * p], *wy = &W[(3 * i + 1) * p], *wz = &W[(3 * i + 2) * p];
     const double* dx = &dW[(3 * i) * p], *dy = &dW[(3 * i + 1) * p], *dz = &dW[(3 * i + 2) * p];
+    const std::uint32_t *cx = &cell[(3 * i) * p], *cy = &cell[(3 * i + 1) * p], *cz = &cell[(3 * i + 2) * p];
     double phi = 0.0;
     Vec3 grad = Vec3::Zero();  // ∂/∂u_a
-    for (int jz = 0; jz < p; ++jz)
-      for (int jy = 0; jy < p; ++jy)
+    for (int jz = 0; jz < p; ++jz) {
+      double s_phi = 0.0, s_x = 0.0, s_y = 0.0;  // sums over the (jy, jx) plane at this jz
+      for (int jy = 0; jy < p; ++jy) {
+        const double* line = Q + 2 * (cz[jz] * plane + cy[jy] * row);
+        double t_w = 0.0, t_d = 0.0;  // Σ_jx w_x Ψ, Σ_jx w'_x Ψ
         for (int jx = 0; jx < p; ++jx) {
-          const double psi = f.grid[index(base[3 * i] - jx, base[3 * i + 1] - jy, base[3 * i + 2] - jz)].real();
-          phi += wx[jx] * wy[jy] * wz[jz] * psi;
-          grad[0] += dx[jx] * wy[jy] * wz[jz] * psi;
-          grad[1] += wx[jx] * dy[jy] * wz[jz] * psi;
-          grad[2] += wx[jx] * wy[jy] * dz[jz] * psi;
+          const double psi = line[2 * cx[jx]];
+          t_w += wx[jx] * psi, t_d += dx[jx] * psi;
         }
+        s_phi += wy[jy] * t_w, s_x += wy[jy] * t_d, s_y += dy[jy] * t_w;
+      }
+      phi += wz[jz] * s_phi;
+      grad[0] += wz[jz] * s_x, grad[1] += wz[jz] * s_y, grad[2] += dz[jz] * s_phi;
+    }
     if (!potential.empty()) potential[i] += phi;
     for (int a = 0; a < 3; ++a) field[i][a] -= grad[a] * K[a] / L[a];  // du/dx = K/L
-  }
+  });
   real_space_->finish(c, field, potential);
 }
 
