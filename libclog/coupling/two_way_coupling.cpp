@@ -25,26 +25,70 @@ TwoWayCoupling::TwoWayCoupling(fluid::GasSolver& gas, Simulation& simulation, st
   cell_active_.assign(g.cell_count(), 0);
   for (std::size_t c = 0; c < g.cell_count(); ++c) cell_active_[c] = gas_.solid_cell(c) ? 0 : 1;
   reaction_ = fluid::FaceField(g);
+  coefficient_ = fluid::FaceField(g);
   solid_.assign(g.cell_count(), 0.0);
   phi_f_.assign(g.cell_count(), 1.0);
+  phi_f_previous_.assign(g.cell_count(), 1.0);
 }
 
 std::size_t TwoWayCoupling::update_gas_fraction() {
   const ParticleStore& p = sim_.particles();
-  values_.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) values_[i] = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius()[i], 3);
+  const std::size_t n = p.size();
+  const auto ids = p.id();
+  values_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) values_[i] = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius()[i], 3);
+  // The previous solid fraction as the next step's ∂φ_f/∂t must see it: the particles that appeared
+  // since the last deposit (injected at the inlet) are added where they are now, those that
+  // disappeared (removed at an open face) are taken out where they were. Their volume crossed the
+  // boundary with them, so it displaces no gas inside the domain — otherwise each appearance is a
+  // volume source V_p/Δt_f that the incompressible gas expels through the outlet within one fluid
+  // step, a pressure pulse ρ_f X V_p/(A Δt_f²) (tests/coupling, "Particles entering a uniform flow").
+  solid_previous_ = solid_;
+  std::vector<Vec3>& changed_x = changed_positions_;
+  std::vector<double>& changed_v = changed_values_;
+  changed_x.clear();
+  changed_v.clear();
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);
+  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+  std::size_t k = 0;  // merge of the id-sorted previous and current sets
+  for (std::uint32_t i : order_) {
+    while (k < deposited_.size() && deposited_[k].id < ids[i]) {  // gone since the last deposit
+      changed_x.push_back(deposited_[k].position);
+      changed_v.push_back(-deposited_[k].volume);
+      ++k;
+    }
+    if (k < deposited_.size() && deposited_[k].id == ids[i]) {
+      ++k;
+    } else {  // new since the last deposit
+      changed_x.push_back(p.position()[i]);
+      changed_v.push_back(values_[i]);
+    }
+  }
+  for (; k < deposited_.size(); ++k) {
+    changed_x.push_back(deposited_[k].position);
+    changed_v.push_back(-deposited_[k].volume);
+  }
+  if (!changed_x.empty()) kernel_.deposit(gas_.grid(), -1, changed_x, changed_v, cell_active_, solid_previous_);
+  deposited_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) deposited_[j] = {ids[order_[j]], p.position()[order_[j]], values_[order_[j]]};
+
   std::fill(solid_.begin(), solid_.end(), 0.0);
   kernel_.deposit(gas_.grid(), -1, p.position(), values_, cell_active_, solid_);
   std::size_t clamped = 0;
-  for (std::size_t c = 0; c < solid_.size(); ++c) {
-    double phi_f = 1.0 - solid_[c];
+  auto gas_fraction = [&](double solid, bool count) {
+    double phi_f = 1.0 - solid;
     if (phi_f < settings_.min_gas_fraction) {
       phi_f = settings_.min_gas_fraction;
-      ++clamped;
+      clamped += count;
     }
-    phi_f_[c] = phi_f;
+    return std::min(phi_f, 1.0);  // round-off of the add-and-remove above
+  };
+  for (std::size_t c = 0; c < solid_.size(); ++c) {
+    phi_f_[c] = gas_fraction(solid_[c], true);
+    phi_f_previous_[c] = gas_fraction(solid_previous_[c], false);
   }
-  gas_.set_gas_fraction(phi_f_);
+  gas_.set_gas_fraction(phi_f_, phi_f_previous_);
   return clamped;
 }
 
@@ -76,11 +120,23 @@ CoupledStepReport TwoWayCoupling::advance(double dt_fluid) {
       kernel_.deposit(gas_.grid(), d, p.position(), values_, face_active_[static_cast<std::size_t>(d)], reaction_[d]);
     }
     for (std::size_t i = 0; i < p.size(); ++i) total += force[i] / n;
+    if (s + 1 == n) {
+      // B = ∂I_fp/∂v_f = Σ_p 3π μ_f d_p f_p K / V (Eq. 5 differentiated in v_f) at the end of the
+      // interval: the gas step treats the drag's response to its own velocity implicitly.
+      const std::span<const double> friction = drag_.last_friction_factors();
+      const double mu = drag_.gas().viscosity;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        values_[i] = 3.0 * std::numbers::pi * mu * 2.0 * p.radius()[i] * (friction.size() == p.size() ? friction[i] : 1.0);
+      coefficient_.fill(0.0);
+      for (int d = 0; d < 3; ++d)
+        kernel_.deposit(gas_.grid(), d, p.position(), values_, face_active_[static_cast<std::size_t>(d)], coefficient_[d]);
+    }
   }
   report.particle_steps = n;
   // 3. Deposit: I_fp (Eq. 3) and φ_f for the next fluid step.
   if (settings_.two_way) {
     gas_.interphase_momentum() = reaction_;
+    if (settings_.implicit_drag) gas_.interphase_coefficient() = coefficient_;
     Vec3 on_grid = Vec3::Zero();
     for (int d = 0; d < 3; ++d)
       for (double v : reaction_[d]) on_grid[d] += v * gas_.grid().cell_volume();

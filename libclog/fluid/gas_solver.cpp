@@ -106,6 +106,7 @@ GasSolver::GasSolver(const Domain& domain, GasProperties gas, FlowBoundaries bou
   for (int a = 0; a < 3; ++a) require_finite("GasSolver", "body_force", settings.body_force[a]);
   velocity_ = FaceField(grid_);
   interphase_ = FaceField(grid_);
+  interphase_coefficient_ = FaceField(grid_);
   explicit_ = FaceField(grid_);
   Vec3 start = Vec3::Zero();  // initial guess: the inlet velocity where there is one
   for (int a = 0; a < 3; ++a)
@@ -140,6 +141,18 @@ void GasSolver::set_gas_fraction(std::span<const double> phi_f) {
   for (double v : phi_f)
     if (!(v > 0.0 && v <= 1.0)) throw_out_of_range("GasSolver::set_gas_fraction", "gas fraction phi_f", v, "(0, 1]");
   std::copy(phi_f.begin(), phi_f.end(), gas_fraction_.begin());
+}
+
+void GasSolver::set_gas_fraction(std::span<const double> phi_f, std::span<const double> phi_f_previous) {
+  if (phi_f_previous.size() != grid_.cell_count())
+    throw Error(fmt::format("GasSolver::set_gas_fraction: {} previous values for {} cells", phi_f_previous.size(),
+                            grid_.cell_count()));
+  for (double v : phi_f_previous)
+    if (!(v > 0.0 && v <= 1.0))
+      throw_out_of_range("GasSolver::set_gas_fraction", "previous gas fraction phi_f", v, "(0, 1]");
+  set_gas_fraction(phi_f);
+  std::copy(phi_f_previous.begin(), phi_f_previous.end(), gas_fraction_old_.begin());
+  compute_face_fraction(gas_fraction_old_, phi_face_old_);
 }
 
 void GasSolver::compute_face_fraction(const CellField& phi, FaceField& phi_face) const {
@@ -249,15 +262,16 @@ GasStepReport GasSolver::step(double dt) {
   GasStepReport report;
   compute_face_fraction(gas_fraction_, phi_face_);
   explicit_terms(explicit_);
-  // Predictor: (ρ φ^{n+1}/Δt − μ∇²) v* = ρ φ^n v^n/Δt + explicit terms, per component.
+  // Predictor: (ρ φ^{n+1}/Δt + B − μ∇²) v* = (ρ φ^n/Δt + B) v^n + explicit terms, per component.
   double change = 0.0, vmax = 0.0;
   for (int d = 0; d < 3; ++d) {
     const auto k = static_cast<std::size_t>(d);
     VelocityStencil& st = stencil_[k];
     for (std::size_t u = 0; u < st.unknown_count(); ++u) {
       const std::size_t f = st.face(u);
-      alpha_[k][u] = rho * phi_face_[d][f] / dt;
-      rhs_[k][u] = rho * phi_face_old_[d][f] * velocity_[d][f] / dt + explicit_[d][f];
+      const double implicit_drag = interphase_coefficient_[d][f];  // B of I_fp + B (v^{n+1} − v^n)
+      alpha_[k][u] = rho * phi_face_[d][f] / dt + implicit_drag;
+      rhs_[k][u] = (rho * phi_face_old_[d][f] / dt + implicit_drag) * velocity_[d][f] + explicit_[d][f];
       unknowns_[k][u] = velocity_[d][f];
     }
     report.momentum[k] = st.solve(alpha_[k], mu, rhs_[k], unknowns_[k], settings_.velocity_tolerance,

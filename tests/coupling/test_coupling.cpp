@@ -179,3 +179,103 @@ TEST_CASE("Coupled steps: the drag reaction reaches the gas exactly and the rate
     CHECK(v[0] < 0.12);
   }
 }
+
+TEST_CASE("Particles entering a uniform flow change the pressure drop by their drag only, and inject no gas volume",
+          "[coupling][inlet][continuity]") {
+  // The paper's inlet (Sec. II A): particles seeded on the inlet face with the gas velocity U0, in a
+  // channel without obstacles (periodic y, z), so the clean pressure drop is zero. Independent
+  // references: (1) the gas's momentum balance, ΔP A = Σ F_drag,x (as in the fixed bed above),
+  // and (2) the gas's volume balance: a particle brings its own volume across the inlet plane, so
+  // the gas that leaves through the outlet is the gas that came in, Q_out = Q_in. A particle's
+  // volume appearing at the inlet within one fluid step must not act as a source ∂φ_f/∂t that the
+  // incompressible gas expels through the outlet in that step: that would be a flow pulse
+  // V_p/Δt_f and a pressure pulse ρ_f X V_p/(A Δt_f²) ≈ 7 Pa here (the k/k0 = 1.09 read by the
+  // first clogging driver with only 14 particles in the pore).
+  const double U0 = 0.1;
+  Domain domain({0, 0, 0}, {48 * kRp, 12 * kRp, 12 * kRp}, {false, true, true});
+  fluid::GasSolver gas(domain, {}, fluid::FlowBoundaries::inlet_outlet_x(U0), {}, {.spacing = 2 * kRp});
+  const double dt_p = 5e-8, dt_f = 10 * dt_p;  // Δt_f as in the clogging scene (≈ 4.6e-7 s)
+  Simulation sim(domain, {.time_step = dt_p, .neighbor_skin = 0.5 * kRp});
+  auto sampler = std::make_shared<GridGasSampler>(gas);
+  drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+  auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("benyahia"));
+  sim.set_inlet({.plane = kRp, .volume_fraction = 0.02, .velocity = Vec3(U0, 0, 0), .radius_min = kRp,
+                 .radius_max = kRp, .density = 2500, .seed = 3});
+  TwoWayCoupling coupling(gas, sim, sampler, drag_effect, {.kernel_half_width = 3 * kRp});
+  coupling.update_gas_fraction();
+  const double area = 12 * kRp * 12 * kRp, q0 = U0 * area;
+  const double single_drag = 6 * std::numbers::pi * props.viscosity * kRp * U0;  // one particle at rest, N
+  double worst_dp = 0.0, worst_q = 0.0;
+  const fluid::StaggeredGrid& g = gas.grid();
+  for (int step = 0; step < 200; ++step) {
+    // The gas that enters: U0 φ_f h² through each inlet face, φ_f of the first cell layer as the
+    // step sees it (set by the previous deposit).
+    double q_in = 0.0;
+    for (std::size_t c = 0; c < g.cell_count(); ++c)
+      if (g.cell_coords(c)[0] == 0) q_in += U0 * gas.gas_fraction()[c] * g.spacing() * g.spacing();
+    coupling.advance(dt_f);
+    double drag_x = 0.0;
+    for (const Vec3& f : drag_effect.last_drag_forces()) drag_x += f[0];
+    worst_dp = std::max(worst_dp, std::abs(gas.pressure_drop(0) * area - drag_x));
+    worst_q = std::max(worst_q, std::abs(gas.flow_rate(0, gas.grid().cells(0)) - q_in));
+  }
+  INFO("injected " << sim.inlet()->injected_count() << ", worst |dP A - sum F| = " << worst_dp
+                   << " N (one particle's Stokes drag at rest: " << single_drag << " N), worst |Q_out - Q_in| / (U0 A) = "
+                   << worst_q / q0);
+  REQUIRE(sim.inlet()->injected_count() >= 3);
+  // Tolerance: 1.5 × the inertia of the inlet's gas flux change. The gas enters at U0 φ_f of the
+  // first cell layer, so a particle appearing there lowers the inflow by U0 V_p / h, and the gas
+  // column of length X decelerates within one step: ρ_f X U0 V_p / (h Δt_f) = 2.6e-11 N here (the
+  // volume-source pulse times the Courant number U0 Δt_f / h = 0.025). An unbalanced volume source
+  // gives ρ_f X V_p / Δt_f² = 1.0e-9 N, 40 times more; one particle's Stokes drag is 3.4e-11 N.
+  const double v_p = 4.0 / 3.0 * std::numbers::pi * kRp * kRp * kRp;
+  const double inlet_inertia = props.density * 48 * kRp * U0 * v_p / (g.spacing() * dt_f);
+  CHECK(worst_dp <= 1.5 * inlet_inertia);
+  // Tolerance: 1e-3 Q_in — particles moving with the gas displace gas inside the channel only
+  // (∇·(φ_f v) balances ∂φ_f/∂t of their motion to the discretisation error); one particle's volume
+  // appearing within one step would be V_p/Δt_f = 0.58 Q_in.
+  CHECK(worst_q <= 1e-3 * q0);
+}
+
+TEST_CASE("Coupled steps longer than the gas's drag relaxation time stay stable and reach the fixed-bed balance",
+          "[coupling][implicit]") {
+  // Near a resting particle the gas in the kernel (mass ~ρ_f w³) is reversed by the drag reaction
+  // within ρ_f w³ / (3π μ_f d_p) ≈ 1e-7 s; with I_fp explicit, Δt_f above a few of those diverges.
+  // GasSolver::interphase_coefficient makes the drag's response to the gas velocity implicit.
+  // Reference: the fixed bed's steady momentum balance ΔP A = Σ F_drag,x (first test above).
+  const double U0 = 0.1;
+  auto run = [&](bool implicit_drag) {
+    Domain domain({0, 0, 0}, {32 * kRp, 12 * kRp, 12 * kRp}, {false, true, true});
+    fluid::GasSolver gas(domain, {}, fluid::FlowBoundaries::inlet_outlet_x(U0), {}, {.spacing = 2 * kRp});
+    const double dt_f = 2.5e-6;  // Courant number U0 Δt_f / h = 0.125, 25 relaxation times
+    Simulation sim(domain, {.time_step = dt_f / 10, .neighbor_skin = 0.5 * kRp});
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int n = 0; n < 5; ++n)  // so heavy that they stay at rest: a fixed bed
+      sim.add_particle({.position = Vec3((12 + 8 * u(rng)) * kRp, 12 * kRp * u(rng), 12 * kRp * u(rng)),
+                        .velocity = Vec3::Zero(), .radius = kRp, .density = 1e15});
+    auto sampler = std::make_shared<GridGasSampler>(gas);
+    drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+    auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("stokes"));
+    TwoWayCoupling coupling(gas, sim, sampler, drag_effect,
+                            {.kernel_half_width = 3 * kRp, .implicit_drag = implicit_drag});
+    coupling.update_gas_fraction();
+    double dp = 0.0, drag_x = 0.0;
+    for (int step = 0; step < 200 && std::isfinite(dp) && std::abs(dp) < 1e3; ++step) {
+      coupling.advance(dt_f);
+      dp = gas.pressure_drop(0);
+      drag_x = 0.0;
+      for (const Vec3& f : drag_effect.last_drag_forces()) drag_x += f[0];
+    }
+    return std::pair{dp * 12 * kRp * 12 * kRp, drag_x};
+  };
+  const auto [force_implicit, drag_implicit] = run(true);
+  INFO("implicit: dP A = " << force_implicit << " N, summed drag " << drag_implicit << " N");
+  CHECK(drag_implicit > 0);
+  // Tolerance 2e-3 as the fixed bed (O(h²) viscous stress at the end planes; the bed ends 12 r_p
+  // from both); the implicit part vanishes in steady state (it multiplies v^{n+1} − v^n).
+  CHECK(force_implicit == Approx(drag_implicit).epsilon(2e-3));
+  const auto [force_explicit, drag_explicit] = run(false);
+  INFO("explicit: dP A = " << force_explicit << " N, summed drag " << drag_explicit << " N");
+  CHECK_FALSE(force_explicit == Approx(drag_explicit).epsilon(2e-3));  // the explicit exchange diverges here
+}

@@ -20,6 +20,10 @@ struct CouplingSettings {
   double min_gas_fraction = 0.3;   ///< φ_f is clamped here in packed cells (drag closures' range)
   bool two_way = true;             ///< false: the particles do not act back on the gas
   int max_substeps = 1000;         ///< cap on particle steps per fluid step when Δt_f is derived
+  /// The gas step takes the drag's change with the gas velocity implicitly
+  /// (GasSolver::interphase_coefficient); false: fully explicit I_fp, stable only for Δt_f below
+  /// ~ρ_f V_kernel / (3π μ_f d_p), about 2.5e-7 s for r_p = 1 μm and a 3 r_p kernel.
+  bool implicit_drag = true;
 };
 
 /// What one coupled step did.
@@ -45,7 +49,10 @@ class TwoWayCoupling {
   CoupledStepReport advance(double dt_fluid = 0.0);
 
   /// Deposits the current particles' volume on the grid and sets the gas fraction (also used once
-  /// before the first step). Returns the number of clamped cells.
+  /// before the first step). Returns the number of clamped cells. Particles that appeared since the
+  /// previous call (injected) or disappeared (removed at an open face) change φ_f without a
+  /// ∂φ_f/∂t source in the next gas step: their volume crossed the boundary with them, so the
+  /// total (gas + particle) volume flux through the inlet stays U0 A and no gas is expelled.
   std::size_t update_gas_fraction();
 
  private:
@@ -58,7 +65,19 @@ class TwoWayCoupling {
   std::array<std::vector<std::uint8_t>, 3> face_active_;
   std::vector<std::uint8_t> cell_active_;
   fluid::FaceField reaction_;              // Σ over sub-steps of deposited drag × Δt_p / Δt_f
+  fluid::FaceField coefficient_;           // deposited ∂I_fp/∂v_f of the last sub-step
   std::vector<double> solid_, phi_f_, values_;
+  // What the last update_gas_fraction() deposited, sorted by id: the particles that appear or
+  // disappear between two deposits are no source of gas volume (see update_gas_fraction).
+  struct Deposited {
+    std::uint64_t id;
+    Vec3 position;
+    double volume;
+  };
+  std::vector<Deposited> deposited_;
+  std::vector<double> solid_previous_, phi_f_previous_, changed_values_;
+  std::vector<Vec3> changed_positions_;
+  std::vector<std::uint32_t> order_;
 };
 
 }  // namespace clog::coupling

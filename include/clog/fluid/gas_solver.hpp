@@ -81,10 +81,23 @@ class GasSolver {
   /// Gas fraction φ_f per cell, (0, 1]; set it with set_gas_fraction (checked).
   const CellField& gas_fraction() const { return gas_fraction_; }
   void set_gas_fraction(std::span<const double> phi_f);
+  /// As set_gas_fraction(phi_f), and replaces the previous step's gas fraction, from which the next
+  /// step forms ∂φ_f/∂t = (φ_f − φ_f,previous)/Δt (Eq. 1) and the ∂(φ_f ρ v)/∂t of Eq. (2).
+  /// The coupling uses it so that volume which crossed the boundary with a particle — injected at
+  /// the inlet, removed at the outlet — is no source or sink of gas (TwoWayCoupling).
+  void set_gas_fraction(std::span<const double> phi_f, std::span<const double> phi_f_previous);
   /// I_fp of Eq. (3) on the faces (N/m³): the drag the particles receive, per unit volume; the gas
   /// feels −I_fp. Written by the coupling, read by the next step.
   FaceField& interphase_momentum() { return interphase_; }
   const FaceField& interphase_momentum() const { return interphase_; }
+  /// B = ∂I_fp/∂v_f on the faces (N s/m⁴, ≥ 0; zero by default): the next step takes the drag
+  /// reaction as I_fp + B (v^{n+1} − v^n), the change of the particles' drag with the gas's own
+  /// velocity implicit (the partial elimination of MFIX, Syamlal, MFIX numerical technique
+  /// report DOE/MC/21353-2373 (1998), Sec. 3.4). It keeps the two-way exchange stable when Δt_f
+  /// exceeds the time ρ_f φ_f / B in which the drag would reverse the gas near a particle;
+  /// steady states do not depend on it. Written by the coupling.
+  FaceField& interphase_coefficient() { return interphase_coefficient_; }
+  const FaceField& interphase_coefficient() const { return interphase_coefficient_; }
 
   /// The unknowns and stencil of velocity component d (a face is free when its velocity is computed).
   const VelocityStencil& stencil(int d) const { return stencil_[static_cast<std::size_t>(d)]; }
@@ -114,7 +127,7 @@ class GasSolver {
   GasSolverSettings settings_;
   std::array<VelocityStencil, 3> stencil_;
   MultigridCG pressure_solver_;
-  FaceField velocity_, interphase_, explicit_, phi_face_old_, phi_face_;
+  FaceField velocity_, interphase_, interphase_coefficient_, explicit_, phi_face_old_, phi_face_;
   CellField pressure_, gas_fraction_, gas_fraction_old_, psi_, pressure_rhs_, divergence_;
   mutable CellField velocity_divergence_;  // ∇·v of explicit_terms(), scratch
   mutable std::vector<Vec3> cell_velocity_scratch_;  // of cell_vorticity()
