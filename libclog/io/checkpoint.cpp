@@ -25,9 +25,9 @@ std::uint64_t fnv1a64(std::span<const std::byte> bytes) {
   return h;
 }
 
-void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation) {
-  BinaryWriter payload;
-  simulation.save(payload);
+namespace {
+
+void write_payload(const std::filesystem::path& path, const BinaryWriter& payload) {
   const auto& bytes = payload.bytes();
   const std::uint32_t version = checkpoint_format_version;
   const std::uint64_t size = bytes.size();
@@ -41,7 +41,9 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& simul
   file.commit();
 }
 
-void read_checkpoint(const std::filesystem::path& path, Simulation& simulation) {
+// Reads and checks the file; `read` consumes the payload, which must be used up exactly.
+template <class Read>
+void read_payload(const std::filesystem::path& path, Read&& read) {
   const std::string where = fmt::format("read_checkpoint('{}')", path.string());
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(where + ": cannot open the file");
@@ -64,9 +66,79 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& simulation) 
   const std::span<const std::byte> payload(data.data() + header_size, size);
   if (fnv1a64(payload) != hash) throw Error(where + ": corrupted (checksum mismatch)");
   BinaryReader reader(payload);
-  simulation.load(reader);
+  read(reader, where);
   if (reader.remaining() != 0)
     throw Error(fmt::format("{}: {} unread bytes after the state", where, reader.remaining()));
+}
+
+void write_faces(BinaryWriter& out, const fluid::FaceField& f) {
+  for (int d = 0; d < 3; ++d) out.write_array(std::span<const double>(f[d]));
+}
+
+void read_faces(BinaryReader& in, fluid::FaceField& f, const std::string& where) {
+  std::vector<double> v;
+  for (int d = 0; d < 3; ++d) {
+    in.read_array(v);
+    if (v.size() != f[d].size())
+      throw Error(fmt::format("{}: gas grid differs ({} faces of component {}, the solver has {})", where, v.size(),
+                              d, f[d].size()));
+    std::copy(v.begin(), v.end(), f[d].begin());
+  }
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation) {
+  BinaryWriter payload;
+  simulation.save(payload);
+  write_payload(path, payload);
+}
+
+void read_checkpoint(const std::filesystem::path& path, Simulation& simulation) {
+  read_payload(path, [&](BinaryReader& reader, const std::string&) { simulation.load(reader); });
+}
+
+void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation, const fluid::GasSolver& gas) {
+  BinaryWriter payload;
+  simulation.save(payload);
+  payload.write_tag("gas");
+  write_faces(payload, gas.velocity());
+  payload.write_array(std::span<const double>(gas.pressure()));
+  write_faces(payload, gas.interphase_momentum());
+  write_faces(payload, gas.interphase_coefficient());
+  write_payload(path, payload);
+}
+
+void read_checkpoint(const std::filesystem::path& path, Simulation& simulation, fluid::GasSolver& gas) {
+  // Read into copies first, so that a damaged file leaves both unchanged.
+  fluid::FaceField velocity = gas.velocity(), momentum = gas.interphase_momentum(),
+                   coefficient = gas.interphase_coefficient();
+  std::vector<double> pressure;
+  read_payload(path, [&](BinaryReader& reader, const std::string& where) {
+    BinaryWriter backup;
+    simulation.save(backup);
+    try {
+      simulation.load(reader);
+      reader.expect_tag("gas");
+      read_faces(reader, velocity, where);
+      reader.read_array(pressure);
+      if (pressure.size() != gas.pressure().size())
+        throw Error(fmt::format("{}: gas grid differs ({} cells, the solver has {})", where, pressure.size(),
+                                gas.pressure().size()));
+      read_faces(reader, momentum, where);
+      read_faces(reader, coefficient, where);
+      if (reader.remaining() != 0)
+        throw Error(fmt::format("{}: {} unread bytes after the state", where, reader.remaining()));
+    } catch (...) {
+      BinaryReader restore(backup.bytes());
+      simulation.load(restore);
+      throw;
+    }
+  });
+  gas.velocity() = velocity;
+  std::copy(pressure.begin(), pressure.end(), gas.pressure().begin());
+  gas.interphase_momentum() = momentum;
+  gas.interphase_coefficient() = coefficient;
 }
 
 }  // namespace clog::io

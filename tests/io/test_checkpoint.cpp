@@ -129,3 +129,32 @@ TEST_CASE("a damaged checkpoint is refused with a clear error") {
   CHECK_THROWS_WITH(io::read_checkpoint(path, other), Catch::Contains("another domain") ||
                                                            Catch::Contains("inlet"));
 }
+
+TEST_CASE("a coupled checkpoint carries the gas state, and a file of another grid is refused") {
+  auto sim = make_scene();
+  for (int s = 0; s < 20; ++s) sim.step();
+  const Domain d = sim.domain();
+  fluid::GasSolver gas(d, {}, fluid::FlowBoundaries::inlet_outlet_x(0.1), {}, {.spacing = 10e-6});
+  gas.step(1e-6);
+  gas.interphase_momentum()[0][3] = 1.5;
+  gas.interphase_coefficient()[1][2] = 2.5;
+  const auto path = scratch("coupled.ckpt");
+  io::write_checkpoint(path, sim, gas);
+
+  auto restarted = make_scene();
+  fluid::GasSolver fresh(d, {}, fluid::FlowBoundaries::inlet_outlet_x(0.1), {}, {.spacing = 10e-6});
+  io::read_checkpoint(path, restarted, fresh);
+  CHECK(restarted.time() == sim.time());
+  for (int c = 0; c < 3; ++c) {
+    CHECK(fresh.velocity()[c] == gas.velocity()[c]);  // bit for bit
+    CHECK(fresh.interphase_momentum()[c] == gas.interphase_momentum()[c]);
+    CHECK(fresh.interphase_coefficient()[c] == gas.interphase_coefficient()[c]);
+  }
+  CHECK(fresh.pressure() == gas.pressure());
+
+  auto other_sim = make_scene();
+  fluid::GasSolver coarse(d, {}, fluid::FlowBoundaries::inlet_outlet_x(0.1), {}, {.spacing = 5e-6});
+  CHECK_THROWS_WITH(io::read_checkpoint(path, other_sim, coarse), Catch::Contains("gas grid differs"));
+  CHECK(other_sim.step_count() == 0);  // refused: the simulation is left unchanged
+  CHECK_THROWS_WITH(io::read_checkpoint(path, other_sim), Catch::Contains("unread bytes"));
+}

@@ -17,6 +17,7 @@
 #include <span>
 
 #include "clog/core/simulation.hpp"
+#include "clog/fluid/gas_solver.hpp"
 
 namespace clog::io {
 
@@ -28,6 +29,15 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& simul
 /// clog::Error if the file is missing, not a checkpoint, of another version, truncated or
 /// corrupted (checksum mismatch); the simulation is left unchanged in those cases.
 void read_checkpoint(const std::filesystem::path& path, Simulation& simulation);
+
+/// A coupled CFD-DEM checkpoint: the simulation's payload followed by the gas's state (face
+/// velocities, cell pressures, interphase momentum and its implicit coefficient) in the same file,
+/// header and checksum. The gas fraction is not stored: the coupling deposits it again from the
+/// particles (TwoWayCoupling::update_gas_fraction) after reading.
+void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation, const fluid::GasSolver& gas);
+/// Reads what the overload above wrote into a simulation and a gas solver composed like the ones
+/// that wrote it (same grid); clog::Error as read_checkpoint, or if the grid differs.
+void read_checkpoint(const std::filesystem::path& path, Simulation& simulation, fluid::GasSolver& gas);
 
 /// FNV-1a 64-bit hash (exposed for tests).
 std::uint64_t fnv1a64(std::span<const std::byte> bytes);
