@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <unordered_map>
 
 #include "clog/core/error.hpp"
 
@@ -104,9 +105,14 @@ CoupledStepReport TwoWayCoupling::advance(double dt_fluid) {
   // 1. The gas with the gas fraction and drag reaction of the previous interval.
   report.gas = gas_.step(dt_fluid);
   sampler_->refresh();
-  // 2. The particles through Δt_f; the drag reaction is averaged over the sub-steps.
+  // 2. The particles through Δt_f. Each particle's drag is averaged over the sub-steps it lived
+  //    through and deposited once, at its mean position over them: the exchange stays exact
+  //    (Σ I_fp V = Σ F), and the kernel is evaluated once per particle and fluid step instead of
+  //    at every sub-step (the particles move ~0.1 h in a fluid step).
   const int n = std::max(1, static_cast<int>(std::lround(dt_fluid / sim_.time_step())));
   reaction_.fill(0.0);
+  sums_.clear();
+  slot_ids_.clear();
   Vec3 total = Vec3::Zero();
   for (int s = 0; s < n; ++s) {
     sim_.step();
@@ -114,22 +120,48 @@ CoupledStepReport TwoWayCoupling::advance(double dt_fluid) {
     const ParticleStore& p = sim_.particles();
     const std::span<const Vec3> force = drag_.last_drag_forces();
     if (force.size() != p.size()) continue;  // no drag evaluated on this particle set
-    values_.resize(p.size());
-    for (int d = 0; d < 3; ++d) {
-      for (std::size_t i = 0; i < p.size(); ++i) values_[i] = force[i][d] / n;
-      kernel_.deposit(gas_.grid(), d, p.position(), values_, face_active_[static_cast<std::size_t>(d)], reaction_[d]);
+    const auto ids = p.id();
+    const auto x = p.position();
+    if (!std::equal(ids.begin(), ids.end(), slot_ids_.begin(), slot_ids_.end())) {
+      // The set or its order changed (injection, removal, re-sorting): find each particle's sum by id.
+      slot_of_id_.clear();
+      for (std::size_t k = 0; k < sums_.size(); ++k) slot_of_id_.emplace(sums_[k].id, k);
+      slot_.resize(p.size());
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto [it, fresh] = slot_of_id_.emplace(ids[i], sums_.size());
+        if (fresh) sums_.push_back({ids[i], Vec3::Zero(), x[i], Vec3::Zero(), 0});
+        slot_[i] = it->second;
+      }
+      slot_ids_.assign(ids.begin(), ids.end());
     }
-    for (std::size_t i = 0; i < p.size(); ++i) total += force[i] / n;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      DragSum& a = sums_[slot_[i]];
+      a.force += force[i] / n;
+      a.offset += sim_.domain().displacement(x[i], a.first_position);
+      ++a.samples;
+      total += force[i] / n;
+    }
     if (s + 1 == n) {
       // B = ∂I_fp/∂v_f = Σ_p 3π μ_f d_p f_p K / V (Eq. 5 differentiated in v_f) at the end of the
       // interval: the gas step treats the drag's response to its own velocity implicitly.
       const std::span<const double> friction = drag_.last_friction_factors();
       const double mu = drag_.gas().viscosity;
+      values_.resize(p.size());
       for (std::size_t i = 0; i < p.size(); ++i)
         values_[i] = 3.0 * std::numbers::pi * mu * 2.0 * p.radius()[i] * (friction.size() == p.size() ? friction[i] : 1.0);
       coefficient_.fill(0.0);
       for (int d = 0; d < 3; ++d)
         kernel_.deposit(gas_.grid(), d, p.position(), values_, face_active_[static_cast<std::size_t>(d)], coefficient_[d]);
+    }
+  }
+  if (settings_.two_way && !sums_.empty()) {
+    mean_positions_.resize(sums_.size());
+    values_.resize(sums_.size());
+    for (std::size_t k = 0; k < sums_.size(); ++k)
+      mean_positions_[k] = sums_[k].first_position + sums_[k].offset / std::max(1, sums_[k].samples);
+    for (int d = 0; d < 3; ++d) {
+      for (std::size_t k = 0; k < sums_.size(); ++k) values_[k] = sums_[k].force[d];
+      kernel_.deposit(gas_.grid(), d, mean_positions_, values_, face_active_[static_cast<std::size_t>(d)], reaction_[d]);
     }
   }
   report.particle_steps = n;

@@ -6,6 +6,8 @@
 /// (→ I_fp, Eq. 3) on the grid for the next fluid step.
 
 #include <memory>
+#include <unordered_map>
+#include <vector>
 
 #include "clog/core/simulation.hpp"
 #include "clog/coupling/deposition.hpp"
@@ -64,7 +66,7 @@ class TwoWayCoupling {
   DepositionKernel kernel_;
   std::array<std::vector<std::uint8_t>, 3> face_active_;
   std::vector<std::uint8_t> cell_active_;
-  fluid::FaceField reaction_;              // Σ over sub-steps of deposited drag × Δt_p / Δt_f
+  fluid::FaceField reaction_;              // the drag averaged over the sub-steps, deposited
   fluid::FaceField coefficient_;           // deposited ∂I_fp/∂v_f of the last sub-step
   std::vector<double> solid_, phi_f_, values_;
   // What the last update_gas_fraction() deposited, sorted by id: the particles that appear or
@@ -78,6 +80,18 @@ class TwoWayCoupling {
   std::vector<double> solid_previous_, phi_f_previous_, changed_values_;
   std::vector<Vec3> changed_positions_;
   std::vector<std::uint32_t> order_;
+  // Per particle over one fluid step: Σ F/n and the mean position (offsets from the first, so that
+  // a periodic seam does not split the mean), found by id when the store changes.
+  struct DragSum {
+    std::uint64_t id;
+    Vec3 force, first_position, offset;
+    int samples;
+  };
+  std::vector<DragSum> sums_;
+  std::vector<std::uint64_t> slot_ids_;
+  std::vector<std::size_t> slot_;
+  std::unordered_map<std::uint64_t, std::size_t> slot_of_id_;
+  std::vector<Vec3> mean_positions_;
 };
 
 }  // namespace clog::coupling
