@@ -9,27 +9,33 @@
 //      y = 0 seam (it and its image are the fiber pair), uniform inlet U0, outflow;
 //   2. the gas (Eqs. 1–3, clog::fluid + clog::coupling): the clean pore solved to steady state,
 //      then advanced with the particles' volume (φ_f) and drag reaction (I_fp) deposited on it;
+//      particles entering at the inlet bring their own volume (no gas source), and the drag's
+//      response to the gas velocity is implicit in the gas step, so the fluid step follows the
+//      gas's own advective limit rather than the particles' contact step;
 //   3. the particles (Eq. 4): JKR contact with damping, sliding, twisting and rolling resistance
 //      (Eqs. 6–8, clog::contact), drag and drag torque from the interpolated gas (Eq. 5,
 //      Benyahia closure, clog::drag), Coulomb repulsion in the periodic-yz geometry (Eqs. 9–10,
-//      clog::electrostatics, refreshed every few steps);
+//      clog::electrostatics, slab PME refreshed every --coulomb-refresh steps);
 //   4. the measurements (clog::analysis): k(t)/k0 from ΔP (Fig. 2c), N* and N_dep, a clogging
 //      criterion, with the deposit identified as the slow particles connected to the fiber
 //      through contacts;
-//   5. ParaView output of particles (.vtp) and gas (.vti) as .pvd series, a CSV time series and
-//      the timing table of every registered effect.
+//   5. ParaView output of particles (.vtp) and gas (.vti) as .pvd series, a CSV time series, a
+//      restart file holding particles and gas, progress, and the timing table of every stage.
 //
 // Builds on: 01 (scene composition), 02 (contact), 03 (field methods), 04 (drag), 07 (gas).
+// Expected output and what is reduced relative to the paper: README.md beside this file.
 //
-// Run: build/bin/clog_clogging [--t-end 10] [--kappa-q 0.079] [--surface-energy 0.01]
-//        [--volume-fraction 0.005] [--grid-spacing 2] [--frames 20] [--seed 1]
-//        [--output out/08_clogging] [--quiet]
-// The paper's runs reach t̃ = 120–300, i.e. 10⁶–10⁷ contact-resolving steps: hours on one core.
+// Run: build/bin/clog_clogging [--t-end 12] [--kappa-q 0.079] [--surface-energy 0.01]
+//        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200]
+//        [--coulomb-method auto] [--max-substeps 10000] [--frames 24] [--seed 1] [--output out/08_clogging]
+//        [--restart FILE] [--quiet]
 // =================================================================================================
 
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <string_view>
@@ -47,26 +53,35 @@
 
 using namespace clog;
 
-// Step 0: the parameters (SI), Table I of the paper.
+// -------------------------------------------------------------------------------------------------
+// Step 0: the parameters (SI), Table I of the paper, smallest particles.
+// -------------------------------------------------------------------------------------------------
 struct Parameters {
   double rp = 1.0e-6, rho_p = 2500.0;         // particle radius (m), density (kg/m³)
   double youngs_modulus = 2e8, poisson = 0.33, restitution = 0.7, friction = 0.3;
-  double surface_energy = 10e-3;              // γ, J/m²
+  double surface_energy = 10e-3;              // γ, J/m² (Table I: 1–30 mJ/m²)
   double kappa_q = 0.079;                     // charge parameter, Eq. (13) (0: uncharged)
   double mu = 1.79e-5, rho_f = 1.25, eps = 8.85e-12, U0 = 0.1;
-  double volume_fraction = 0.005;             // φ at the inlet
-  double grid_spacing_in_rp = 2.0;            // gas grid
-  double kernel_in_rp = 3.0;                  // deposition kernel half-width
-  int coulomb_refresh = 20;                   // Coulomb field every k particle steps
-  double t_end_tilde = 10.0;                  // in r_f / U0
-  int frames = 20;
+  double volume_fraction = 0.005;             // φ at the inlet (paper: "lower than 1%")
+  double grid_spacing_in_rp = 2.0;            // gas grid h / r_p
+  double kernel_in_rp = 3.0;                  // deposition kernel half-width / r_p
+  double fiber_x_in_rp = 50.0;                // fiber axis along x / r_p (the paper leaves it open; README)
+  int coulomb_refresh = 200;                  // Coulomb field every k particle steps (README)
+  std::string coulomb_method = "auto";        // slab method in yz: auto (by expected charges), ewald, pme
+  int max_substeps = 10000;                   // cap on particle steps per fluid step
+  double t_end_tilde = 12.0;                  // in r_f / U0
+  int frames = 24;
   std::uint64_t seed = 1;
   std::string output = "out/08_clogging";
+  std::string restart;
   bool quiet = false;
   double rf() const { return 10 * rp; }
-  double time_unit() const { return rf() / U0; }
+  double time_unit() const { return rf() / U0; }  // r_f / U0, s
 };
 
+// -------------------------------------------------------------------------------------------------
+// Command line: every option is checked, and a bad one names the option, the value and the range.
+// -------------------------------------------------------------------------------------------------
 Parameters parse(int argc, char** argv) {
   Parameters p;
   for (int a = 1; a < argc; ++a) {
@@ -78,8 +93,14 @@ Parameters parse(int argc, char** argv) {
     auto number = [&](std::string_view s) {
       double d = 0;
       const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-      if (ec != std::errc() || end != s.data() + s.size())
-        throw Error(fmt::format("option {}: '{}' is not a number", key, s));
+      if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(d))
+        throw Error(fmt::format("option {}: '{}' is not a finite number", key, s));
+      return d;
+    };
+    auto integer = [&](std::string_view s, double lo, double hi) {
+      const double d = number(s);
+      if (d != std::floor(d) || d < lo || d > hi)
+        throw Error(fmt::format("option {}: '{}' is out of range (valid: an integer in [{}, {}])", key, s, lo, hi));
       return d;
     };
     if (key == "--t-end") p.t_end_tilde = number(value());
@@ -87,21 +108,40 @@ Parameters parse(int argc, char** argv) {
     else if (key == "--surface-energy") p.surface_energy = number(value());
     else if (key == "--volume-fraction") p.volume_fraction = number(value());
     else if (key == "--grid-spacing") p.grid_spacing_in_rp = number(value());
-    else if (key == "--frames") p.frames = int(number(value()));
-    else if (key == "--seed") p.seed = std::uint64_t(number(value()));
+    else if (key == "--fiber-x") p.fiber_x_in_rp = number(value());
+    else if (key == "--coulomb-refresh") p.coulomb_refresh = int(integer(value(), 1, 1e6));
+    else if (key == "--coulomb-method") p.coulomb_method = value();
+    else if (key == "--max-substeps") p.max_substeps = int(integer(value(), 1, 1e6));
+    else if (key == "--frames") p.frames = int(integer(value(), 1, 10000));
+    else if (key == "--seed") p.seed = std::uint64_t(integer(value(), 0, 9e15));
     else if (key == "--output") p.output = value();
+    else if (key == "--restart") p.restart = value();
     else if (key == "--quiet") p.quiet = true;
-    else throw Error(fmt::format("unknown option '{}' (see the header of clogging.cpp)", key));
+    else throw Error(fmt::format("unknown option '{}' (options: see the header of clogging.cpp or README.md)", key));
   }
-  require_positive("--t-end", "t_end_tilde", p.t_end_tilde);
-  require_non_negative("--kappa-q", "kappa_q", p.kappa_q);
-  require_in_range("--frames", "frames", p.frames, 1, 100000);
+  require_in_range("--t-end", "t_end (in r_f/U0)", p.t_end_tilde, 1e-3, 1e4);
+  require_in_range("--kappa-q", "kappa_q", p.kappa_q, 0.0, 1.0);
+  require_in_range("--surface-energy", "surface energy (J/m2)", p.surface_energy, 1e-4, 0.1);
+  require_in_range("--volume-fraction", "inlet volume fraction", p.volume_fraction, 1e-5, 0.05);
+  require_in_range("--fiber-x", "fiber axis x (in r_p)", p.fiber_x_in_rp, 30.0, 270.0);
+  // h must divide X, Y, Z = 300, 30, 40 r_p and resolve r_f = 10 r_p by at least two cells.
+  const double h = p.grid_spacing_in_rp;
+  auto divides = [&](double length) { return std::abs(length / h - std::round(length / h)) < 1e-9; };
+  if (!(h >= 0.5 && h <= 5.0) || !divides(300) || !divides(30) || !divides(40))
+    throw_out_of_range("--grid-spacing", "gas grid spacing (in r_p)", h,
+                       "in [0.5, 5] and dividing 300, 30 and 40, e.g. 1, 2, 2.5 or 5");
+  if (p.coulomb_method != "auto" && p.coulomb_method != "ewald" && p.coulomb_method != "pme")
+    throw Error(fmt::format("option --coulomb-method: '{}' is out of range (valid: auto, ewald or pme; the "
+                            "scene is periodic in y and z)", p.coulomb_method));
+  if (p.output.empty()) throw Error("option --output: the folder name is empty");
   return p;
 }
 
+// -------------------------------------------------------------------------------------------------
 // Step 4 helper: the deposit is what is held on the fiber — particles slower than 1% of U0 that
-// touch the fiber, or touch (within the JKR range) a particle that is itself deposited. Flags are
+// touch the fiber, or touch (within 1% of contact) a particle that is itself deposited. Flags are
 // recomputed each time, so a particle swept off again stops counting.
+// -------------------------------------------------------------------------------------------------
 std::size_t mark_deposit(Simulation& sim, double speed_limit) {
   auto& p = sim.particles();
   auto flags = p.flags();
@@ -146,19 +186,49 @@ int main(int argc, char** argv) try {
 
   // Step 1: the pore and its fiber.
   const Domain domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 40 * rp), {false, true, true});
-  const Vec3 axis(100 * rp, 0.0, 0.0);
+  const Vec3 axis(par.fiber_x_in_rp * rp, 0.0, 0.0);
   const CylinderWall gas_fiber(axis, Vec3(0, 0, 1), par.rf());
 
-  // Step 2: the gas, steady in the clean pore; k0 = μ U0 X / ΔP0.
+  // Step 2: the gas, steady in the clean pore; k0 = μ U0 X / ΔP0. The linear solves of the time
+  // steps stop at 1e-8 relative residual: ΔP then changes by < 1e-6 relative between solves.
+  TimerTable gas_timers;
+  const std::size_t t_steady = gas_timers.add("gas: clean pore steady state");
+  const std::size_t t_gas = gas_timers.add("gas step + deposition (Eqs. 1-3)");
   fluid::GasSolver gas(domain, {par.rho_f, par.mu}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {&gas_fiber},
-                       {.spacing = par.grid_spacing_in_rp * rp});
-  const fluid::SteadyReport steady = gas.solve_steady(1e-6, 5000);
+                       {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
+  // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
+  // two cells thick — a tenth of the cost — copied into every z layer, and polished in 3-D.
+  fluid::SteadyReport steady;
+  {
+    ScopedTimer timer(gas_timers, t_steady);
+    const double h = par.grid_spacing_in_rp * rp;
+    const Domain slab_domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 2 * h), {false, true, true});
+    fluid::GasSolver slab(slab_domain, {par.rho_f, par.mu}, fluid::FlowBoundaries::inlet_outlet_x(par.U0),
+                          {&gas_fiber}, {.spacing = h, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
+    const fluid::SteadyReport slab_steady = slab.solve_steady(1e-7, 5000);
+    if (!slab_steady.converged) throw Error("the clean pore's gas (z slab) did not reach a steady state");
+    const fluid::StaggeredGrid& g = gas.grid();
+    const fluid::StaggeredGrid& sg = slab.grid();
+    for (int d = 0; d < 2; ++d)
+      for (std::size_t f = 0; f < g.face_count(d); ++f) {
+        const fluid::Index3 F = g.face_coords(d, f);
+        gas.velocity()[d][f] = slab.velocity()[d][sg.face_index(d, F[0], F[1], 0)];
+      }
+    std::fill(gas.velocity()[2].begin(), gas.velocity()[2].end(), 0.0);
+    for (std::size_t c = 0; c < g.cell_count(); ++c) {
+      const fluid::Index3 C = g.cell_coords(c);
+      gas.pressure()[c] = slab.pressure()[sg.cell_index(C[0], C[1], 0)];
+    }
+    steady = gas.solve_steady(1e-6, 5000);
+    steady.steps += slab_steady.steps;
+  }
   const double dp0 = gas.pressure_drop(0);
-  fmt::print("Example 08: the clogging scene, r_p = {:.3g} m, kappa_q = {}, gamma = {} J/m2, phi = {}\n", rp,
-             par.kappa_q, par.surface_energy, par.volume_fraction);
-  fmt::print("  gas: {}x{}x{} cells, clean pore steady after {} steps, dP0 = {:.4g} Pa, P0* = {:.4g}\n",
-             gas.grid().cells(0), gas.grid().cells(1), gas.grid().cells(2), steady.steps, dp0,
-             dp0 * par.rf() / (par.mu * par.U0));
+  fmt::print("Example 08: the clogging scene, r_p = {:.3g} m, kappa_q = {}, gamma = {} J/m2 (Ad = {:.3g}), phi = {}\n",
+             rp, par.kappa_q, par.surface_energy, analysis::adhesion_parameter(par.surface_energy, par.rho_p, par.U0, rp),
+             par.volume_fraction);
+  fmt::print("  gas: {}x{}x{} cells of {} r_p, clean pore steady after {} steps{}, dP0 = {:.4g} Pa, P0* = {:.4g}\n",
+             gas.grid().cells(0), gas.grid().cells(1), gas.grid().cells(2), par.grid_spacing_in_rp, steady.steps,
+             steady.converged ? "" : " (NOT converged)", dp0, dp0 * par.rf() / (par.mu * par.U0));
 
   // Step 3: the particle effects.
   const double q = par.kappa_q > 0 ? analysis::charge_for_charge_parameter(par.kappa_q, par.mu, par.eps, rp, par.U0) : 0.0;
@@ -172,7 +242,7 @@ int main(int argc, char** argv) try {
   effects.push_back(std::make_unique<drag::DragEffect>(drag::GasProperties{par.mu, par.rho_f}, sampler,
                                                        drag::make_drag_closure("benyahia")));
   if (q != 0.0) {
-    electrostatics::FieldMethodParams field{.method = "auto", .periodicity = electrostatics::Periodicity::yz,
+    electrostatics::FieldMethodParams field{.method = par.coulomb_method, .periodicity = electrostatics::Periodicity::yz,
                                             .box_lo = domain.lo(), .box_hi = domain.hi(), .accuracy = 1e-4,
                                             .permittivity = par.eps, .expected_charges = 2000};
     effects.push_back(std::make_unique<electrostatics::CoulombEffect>(field, par.coulomb_refresh));
@@ -188,56 +258,111 @@ int main(int argc, char** argv) try {
     Effect& added = sim.add_effect(std::move(e));
     if (auto* d = dynamic_cast<const drag::DragEffect*>(&added)) drag_effect = d;
   }
+  // The inlet: particles seeded at x = r_p with the gas velocity, injected every 50 steps.
   sim.set_inlet({.plane = rp, .volume_fraction = par.volume_fraction, .velocity = Vec3(par.U0, 0, 0),
                  .radius_min = rp, .radius_max = rp, .density = par.rho_p, .charge = q, .seed = par.seed},
                 50);
-  coupling::TwoWayCoupling coupling(gas, sim, sampler, *drag_effect, {.kernel_half_width = par.kernel_in_rp * rp});
+  coupling::TwoWayCoupling coupling(gas, sim, sampler, *drag_effect,
+                                    {.kernel_half_width = par.kernel_in_rp * rp, .max_substeps = par.max_substeps});
+  if (!par.restart.empty()) {
+    io::read_checkpoint(par.restart, sim, gas);  // particles and gas as the run that wrote it left them
+    sampler->refresh();
+    fmt::print("  restarted from {} at t~ = {:.3f} with {} particles\n", par.restart, sim.time() / par.time_unit(),
+               sim.particles().size());
+  }
+  coupling.update_gas_fraction();
 
   // Step 4: measurements and output.
   analysis::ClogMonitor monitor({}, par.mu, par.U0, domain.length()[0]);
   monitor.set_clean_permeability(par.mu * par.U0 * domain.length()[0] / dp0);
   io::ParticleSeriesWriter particle_frames(par.output, "particles");
-  io::GasSeriesWriter gas_frames(par.output, "gas");
+  // A restarted run starts its own gas series (the particle series and the CSV continue).
+  io::GasSeriesWriter gas_frames(par.output, par.restart.empty() ? "gas" : "gas_restarted");
   io::CsvSeries series(par.output + "/series.csv",
-                       {"time_s", "time_tilde", "k_over_k0", "pressure_drop_pa", "deposited", "passed", "injected", "in_domain"},
-                       fmt::format("libclog example 08 (clogging scene); kappa_q = {}, gamma = {}, phi = {}, seed = {}",
-                                   par.kappa_q, par.surface_energy, par.volume_fraction, par.seed));
+                       {"time_s", "time_tilde", "k_over_k0", "pressure_drop_pa", "deposited", "passed", "injected",
+                        "in_domain", "fluid_step_s"},
+                       fmt::format("libclog example 08 (clogging scene); kappa_q = {}, gamma = {}, phi = {}, seed = {}, "
+                                   "h = {} r_p, fiber_x = {} r_p, coulomb_refresh = {}, dP0 = {:.6g} Pa",
+                                   par.kappa_q, par.surface_energy, par.volume_fraction, par.seed,
+                                   par.grid_spacing_in_rp, par.fiber_x_in_rp, par.coulomb_refresh, dp0));
+  if (!par.restart.empty()) {
+    particle_frames.resume_before(sim.time());
+    series.resume_before(sim.time());
+  }
   const double t_end = par.t_end_tilde * par.time_unit();
-  fmt::print("  particle step {:.3g} s (contact-resolving), charge {:.3g} C, t_end = {} r_f/U0 = {:.3g} s\n",
-             sim.time_step(), q, par.t_end_tilde, t_end);
+  const double dt_p = sim.time_step();
+  fmt::print("  particle step {:.3g} s (contact-resolving), charge {:.3g} C, Coulomb every {} steps, "
+             "t_end = {} r_f/U0 = {:.3g} s\n",
+             dt_p, q, par.coulomb_refresh, par.t_end_tilde, t_end);
 
-  // Step 5: the coupled loop; the fluid step follows the gas's advective limit.
+  // Step 5: the coupled loop; the fluid step follows the gas's advective limit (Courant 1/2),
+  // capped at --max-substeps particle steps.
   ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off : ProgressReporter::Mode::automatic);
   const double frame_interval = t_end / par.frames;
-  double next_frame = 0.0;
-  std::size_t deposited = 0;
-  while (sim.time() < t_end) {
-    if (sim.time() >= next_frame) {
+  double next_frame = sim.time();
+  std::size_t deposited = mark_deposit(sim, 0.01 * par.U0);
+  double dp = gas.pressure_drop(0), last_dt_f = 0.0;
+  auto record = [&] {
+    series.add_row({sim.time(), sim.time() / par.time_unit(), monitor.permeability_ratio(), dp, double(deposited),
+                    double(sim.outlet().count(axis_x, 1)), double(sim.inlet()->injected_count()),
+                    double(sim.particles().size()), last_dt_f});
+  };
+  monitor.record(sim.time(), dp, sim.outlet().count(axis_x, 1), deposited);
+  while (sim.time() < t_end - 0.5 * dt_p) {
+    if (sim.time() >= next_frame - 0.5 * dt_p) {
       particle_frames.write(sim.particles(), sim.time());
       gas_frames.write(gas, sim.time());
       next_frame += frame_interval;
     }
-    coupling.advance();
+    // Equal fluid steps, each a whole number of particle steps, that end on t_end: no short last
+    // step (a short step magnifies the inertia of the inlet's gas-flux changes, ∝ 1/Δt_f).
+    const double left = std::round((t_end - sim.time()) / dt_p) * dt_p;
+    const double limit = std::min(gas.stable_time_step(), par.max_substeps * dt_p);
+    const double steps_left = std::max(1.0, std::ceil(left / limit - 1e-9));
+    const double dt_f = std::max(dt_p, std::floor(left / steps_left / dt_p + 0.5) * dt_p);
+    const double particles_before = sim.timers().total_seconds();
+    const auto start = std::chrono::steady_clock::now();
+    const coupling::CoupledStepReport report = coupling.advance(dt_f);
+    // The coupled step's wall time less the particle sub-steps (itemised in the simulation's own
+    // table): the gas solve, the sampler refresh and the deposition.
+    gas_timers.record(t_gas, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+                                 (sim.timers().total_seconds() - particles_before));
+    last_dt_f = report.fluid_time_step;
     deposited = mark_deposit(sim, 0.01 * par.U0);
-    const double dp = gas.pressure_drop(0);
-    if (dp > 0) monitor.record(sim.time(), dp, sim.outlet().count(axis_x, 1), deposited);
-    series.add_row({sim.time(), sim.time() / par.time_unit(), monitor.permeability_ratio(), dp, double(deposited),
-                    double(sim.outlet().count(axis_x, 1)), double(sim.inlet()->injected_count()),
-                    double(sim.particles().size())});
+    dp = gas.pressure_drop(0);
+    if (!std::isfinite(dp) || !(dp > 0.0))
+      throw Error(fmt::format("the gas state is not physical at t~ = {:.4f} (step {}): pressure drop {} Pa "
+                              "(momentum solves converged: {}, pressure solve converged: {}); no output written after "
+                              "the last complete frame",
+                              sim.time() / par.time_unit(), sim.step_count(), dp,
+                              report.gas.momentum[0].converged && report.gas.momentum[1].converged &&
+                                  report.gas.momentum[2].converged,
+                              report.gas.pressure.converged));
+    monitor.record(sim.time(), dp, sim.outlet().count(axis_x, 1), deposited);
+    record();
     progress.update(sim.time(), sim.step_count());
   }
   progress.finish(sim.time(), sim.step_count());
   particle_frames.write(sim.particles(), sim.time());
   gas_frames.write(gas, sim.time());
   series.flush();
-  fmt::print("  injected {}, deposited {}, passed the outlet {}, k/k0 = {:.3f}{}\n", sim.inlet()->injected_count(),
-             deposited, sim.outlet().count(axis_x, 1), monitor.permeability_ratio(),
+  const std::string checkpoint = par.output + "/final.ckpt";
+  io::write_checkpoint(checkpoint, sim, gas);
+
+  fmt::print("  injected {}, deposited {}, passed the outlet {}, in the domain {}, k/k0 = {:.3f}{}\n",
+             sim.inlet()->injected_count(), deposited, sim.outlet().count(axis_x, 1), sim.particles().size(),
+             monitor.permeability_ratio(),
              monitor.clogged() ? fmt::format(", clogged at t~ = {:.1f} (N* = {})", *monitor.clog_time() / par.time_unit(),
                                              monitor.penetrated_before_clogging())
                                : "");
-  fmt::print("  wrote {}, {}, {}\n", particle_frames.collection_path().string(), gas_frames.collection_path().string(),
-             series.path().string());
-  fmt::print("\nTiming:\n{}", sim.timers().format());
+  fmt::print("  wrote {} ({} frames), {}, {}, {}\n", particle_frames.collection_path().string(),
+             particle_frames.frame_count(), gas_frames.collection_path().string(), series.path().string(), checkpoint);
+  TimerTable table = sim.timers();  // the particle stages, then the gas
+  for (const auto& e : gas_timers.entries()) {
+    const std::size_t k = table.add(e.name);
+    for (std::uint64_t c = 0; c < e.calls; ++c) table.record(k, c == 0 ? e.seconds : 0.0);
+  }
+  fmt::print("\nTiming:\n{}", table.format());
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "error: %s\n", e.what());
