@@ -6,6 +6,8 @@
 /// (→ I_fp, Eq. 3) on the grid for the next fluid step.
 
 #include <memory>
+#include <unordered_map>
+#include <vector>
 
 #include "clog/core/simulation.hpp"
 #include "clog/coupling/deposition.hpp"
@@ -20,6 +22,10 @@ struct CouplingSettings {
   double min_gas_fraction = 0.3;   ///< φ_f is clamped here in packed cells (drag closures' range)
   bool two_way = true;             ///< false: the particles do not act back on the gas
   int max_substeps = 1000;         ///< cap on particle steps per fluid step when Δt_f is derived
+  /// The gas step takes the drag's change with the gas velocity implicitly
+  /// (GasSolver::interphase_coefficient); false: fully explicit I_fp, stable only for Δt_f below
+  /// ~ρ_f V_kernel / (3π μ_f d_p), about 2.5e-7 s for r_p = 1 μm and a 3 r_p kernel.
+  bool implicit_drag = true;
 };
 
 /// What one coupled step did.
@@ -45,7 +51,10 @@ class TwoWayCoupling {
   CoupledStepReport advance(double dt_fluid = 0.0);
 
   /// Deposits the current particles' volume on the grid and sets the gas fraction (also used once
-  /// before the first step). Returns the number of clamped cells.
+  /// before the first step). Returns the number of clamped cells. Particles that appeared since the
+  /// previous call (injected) or disappeared (removed at an open face) change φ_f without a
+  /// ∂φ_f/∂t source in the next gas step: their volume crossed the boundary with them, so the
+  /// total (gas + particle) volume flux through the inlet stays U0 A and no gas is expelled.
   std::size_t update_gas_fraction();
 
  private:
@@ -57,8 +66,32 @@ class TwoWayCoupling {
   DepositionKernel kernel_;
   std::array<std::vector<std::uint8_t>, 3> face_active_;
   std::vector<std::uint8_t> cell_active_;
-  fluid::FaceField reaction_;              // Σ over sub-steps of deposited drag × Δt_p / Δt_f
+  fluid::FaceField reaction_;              // the drag averaged over the sub-steps, deposited
+  fluid::FaceField coefficient_;           // deposited ∂I_fp/∂v_f of the last sub-step
   std::vector<double> solid_, phi_f_, values_;
+  // What the last update_gas_fraction() deposited, sorted by id: the particles that appear or
+  // disappear between two deposits are no source of gas volume (see update_gas_fraction).
+  struct Deposited {
+    std::uint64_t id;
+    Vec3 position;
+    double volume;
+  };
+  std::vector<Deposited> deposited_;
+  std::vector<double> solid_previous_, phi_f_previous_, changed_values_;
+  std::vector<Vec3> changed_positions_;
+  std::vector<std::uint32_t> order_;
+  // Per particle over one fluid step: Σ F/n and the mean position (offsets from the first, so that
+  // a periodic seam does not split the mean), found by id when the store changes.
+  struct DragSum {
+    std::uint64_t id;
+    Vec3 force, first_position, offset;
+    int samples;
+  };
+  std::vector<DragSum> sums_;
+  std::vector<std::uint64_t> slot_ids_;
+  std::vector<std::size_t> slot_;
+  std::unordered_map<std::uint64_t, std::size_t> slot_of_id_;
+  std::vector<Vec3> mean_positions_;
 };
 
 }  // namespace clog::coupling

@@ -1,0 +1,23 @@
+# Builds in the libclog tree, or on its own against an installed libclog:
+#   cmake -S examples/08_clogging -B build-example -DCMAKE_PREFIX_PATH=<prefix>
+cmake_minimum_required(VERSION 3.25)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)  # standalone build
+  project(clog_example_clogging LANGUAGES CXX)
+endif()
+if(NOT TARGET clog::clog)
+  find_package(clog REQUIRED)
+endif()
+
+add_executable(clog_clogging clogging.cpp)
+target_link_libraries(clog_clogging PRIVATE clog::clog)
+if(COMMAND clog_set_warnings)
+  clog_set_warnings(clog_clogging)
+endif()
+
+# A smoke test of the full scene (a few seconds): outputs, k/k0 ≈ 1, restart, bad input.
+if(CLOG_BUILD_TESTS AND TARGET clog_clogging AND NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  add_test(NAME examples/clogging_smoke
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.sh $<TARGET_FILE:clog_clogging>
+                   ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+  set_tests_properties(examples/clogging_smoke PROPERTIES LABELS examples TIMEOUT 60)
+endif()
