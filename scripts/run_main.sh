@@ -1,15 +1,13 @@
 #!/usr/bin/env bash
-# The main job: installs what is needed, builds libclog (Release) and runs the most complete
-# example on its default settings, writing ParaView files and plots.
-#
-# Until the paper's full clogging scene exists (JKR contact + Coulomb + two-way gas in one driver),
-# this is example 01: frozen capture of particles on the fiber pair of the paper's pore in the gas
-# flow solved by clog::fluid (examples/01_frozen_capture/README.md).
-# Output: out/01_frozen_capture/{particles.pvd, particles_*.vtp, gas.vti, gas.png, series.csv, counts.png,
-#         side_view.png, final.ckpt}
+# The main job: installs what is needed, builds libclog (Release) and runs the paper's clogging
+# scene (example 08: JKR contact, Coulomb repulsion and the two-way coupled gas) on its default
+# settings, writing ParaView files and plots (examples/08_clogging/README.md). One thread by
+# default (OMP_NUM_THREADS overrides it): on a shared 2-core machine a second thread slows it down.
+# Output: out/08_clogging/{particles.pvd, particles_*.vtp, gas.pvd, gas_*.vti, series.csv,
+#         final.ckpt, permeability.png, side_view.png}
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-./build/bin/clog_frozen_capture "$@"
-"$(bash scripts/python.sh)" examples/01_frozen_capture/plot_frozen_capture.py out/01_frozen_capture
+OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ./build/bin/clog_clogging "$@"
+"$(bash scripts/python.sh)" examples/08_clogging/plot_clogging.py out/08_clogging
