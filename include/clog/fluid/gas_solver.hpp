@@ -92,10 +92,10 @@ class GasSolver {
   const FaceField& interphase_momentum() const { return interphase_; }
   /// B = ∂I_fp/∂v_f on the faces (N s/m⁴, ≥ 0; zero by default): the next step takes the drag
   /// reaction as I_fp + B (v^{n+1} − v^n), the change of the particles' drag with the gas's own
-  /// velocity implicit (the partial elimination of MFIX, Syamlal, MFIX numerical technique
-  /// report DOE/MC/21353-2373 (1998), Sec. 3.4). It keeps the two-way exchange stable when Δt_f
-  /// exceeds the time ρ_f φ_f / B in which the drag would reverse the gas near a particle;
-  /// steady states do not depend on it. Written by the coupling.
+  /// velocity implicit (a linearised implicit drag; the coupling deposits B = Σ 3π μ_f d_p f_p K/V,
+  /// the diagonal of the exchange, which over- rather than under-damps). It keeps the two-way
+  /// exchange stable when Δt_f exceeds the time ρ_f φ_f / B in which the drag would reverse the
+  /// gas near a particle; steady states do not depend on it. Written by the coupling.
   FaceField& interphase_coefficient() { return interphase_coefficient_; }
   const FaceField& interphase_coefficient() const { return interphase_coefficient_; }
 
