@@ -24,6 +24,14 @@ class GridGasSampler final : public drag::GasSampler {
                      const Vec3& x) const;
 
  private:
+  /// The eight nodes around x and their trilinear weights, shared by every field on those nodes.
+  struct Stencil {
+    std::size_t index[8];
+    double weight[8];
+    double apply(std::span<const double> field) const;
+  };
+  Stencil stencil(const fluid::Index3& nodes, int shift_axis, const Vec3& x) const;
+
   const fluid::GasSolver& gas_;
   std::array<std::vector<double>, 3> vorticity_;  // per component, cell-centred
   std::vector<Vec3> cell_vorticity_;              // refresh() scratch
