@@ -35,6 +35,9 @@ typedef double Lanes __attribute__((vector_size(W * sizeof(double))));
 }
 [[gnu::always_inline]] inline void store(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
 
+/// N_nm = sqrt((n+m)!(n−m)!), the scale between R_n^m and the Racah-normalised C_n^m.
+double racah_scale(int n, int m) { return std::exp(0.5 * (std::lgamma(n + m + 1.0) + std::lgamma(n - m + 1.0))); }
+
 /// Racah-normalised harmonics C_n^m(u) = sqrt((n−m)!/(n+m)!) P_n^m(cos θ) e^{imφ} of the unit
 /// vector u for all m of degree n (= N_nm R_n^m(u), N_nm = sqrt((n+m)!(n−m)!), by the recurrences
 /// of Helgaker et al. Eq. 9.13.78–80 and X^{−m} = (−1)^m conj(X^m)).
@@ -50,8 +53,7 @@ std::vector<Complex> racah_harmonics(const Eigen::Vector3d& u, int n) {
   }
   std::vector<Complex> C(2 * n + 1);
   for (int m = 0; m <= n; ++m) {
-    const double N = std::exp(0.5 * (std::lgamma(n + m + 1.0) + std::lgamma(n - m + 1.0)));
-    C[n + m] = N * R[at(n, m)];
+    C[n + m] = racah_scale(n, m) * R[at(n, m)];
     C[n - m] = ((m & 1) ? -1.0 : 1.0) * std::conj(C[n + m]);
   }
   return C;
@@ -145,7 +147,7 @@ struct Tables {
       back_g_inv.push_back(real_form(Ti, n));
     }
     for (int n = 0; n <= P; ++n)
-      for (int m = 0; m <= n; ++m) scale[n][m] = std::exp(0.5 * (std::lgamma(n + m + 1.0) + std::lgamma(n - m + 1.0)));
+      for (int m = 0; m <= n; ++m) scale[n][m] = racah_scale(n, m);
     translation.assign(std::size_t(P + 1) * (P + 1) * (P + 1), 0.0);
     for (int l = 0; l <= P; ++l)
       for (int k = l; k <= P; ++k)

@@ -49,8 +49,7 @@ struct ParticleMeshEwald::Fft {
   std::array<int, 3> K;
   std::vector<std::complex<double>> grid;
   std::vector<double> influence;  // C(m) |b(m)|², the reciprocal-space kernel on the grid
-  std::vector<int> base;          // per charge and axis: grid index of spline weight 0
-  std::vector<std::uint32_t> cell;  // per charge, axis and weight j: the wrapped index of base − j
+  std::vector<std::uint32_t> cell;  // per charge, axis and weight j: the wrapped grid index of ⌊u⌋ − j
   std::vector<double> W, dW;      // per charge and axis: the p spline weights and derivatives
   fftw_plan forward = nullptr, backward = nullptr;
   ~Fft() {
@@ -146,12 +145,10 @@ void ParticleMeshEwald::compute(const ChargeSet& c, std::span<Vec3> field, std::
   const int p = params_.order;
   const Vec3& L = params_.ewald.box;
   const auto& K = grid_;
-  // Spline weights of every charge: base grid index and p weights (and derivatives) per axis.
-  auto& base = f.base;  // reused across calls
-  auto& cell = f.cell;
+  // Spline weights of every charge: p grid indices, weights and derivatives per axis.
+  auto& cell = f.cell;  // reused across calls
   auto& W = f.W;
   auto& dW = f.dW;
-  base.resize(3 * n);
   cell.resize(3 * n * p);
   W.resize(3 * n * p);
   dW.resize(3 * n * p);
@@ -160,15 +157,14 @@ void ParticleMeshEwald::compute(const ChargeSet& c, std::span<Vec3> field, std::
       double u = c.position[i][a] / L[a] * K[a];
       u -= K[a] * std::floor(u / K[a]);  // into [0, K)
       const double fl = std::floor(u);
-      base[3 * i + a] = int(fl);
       bspline(u - fl, p, &W[(3 * i + a) * p], &dW[(3 * i + a) * p]);
-      for (int j = 0; j < p; ++j) {  // the grid point of weight j: base − j, wrapped (no division below)
+      for (int j = 0; j < p; ++j) {  // the grid point of weight j: ⌊u⌋ − j, wrapped (no division below)
         const int k = int(fl) - j;
         cell[(3 * i + a) * p + j] = std::uint32_t(k < 0 ? k + K[a] : k);
       }
     }
   const std::size_t row = std::size_t(K[0]), plane = std::size_t(K[0]) * K[1];
-  // Spread: Q(k) = Σ_i q_i Π_a M_p(u_ia − k_a), the grid point of weight j being base − j.
+  // Spread: Q(k) = Σ_i q_i Π_a M_p(u_ia − k_a), the grid point of weight j being ⌊u⌋ − j.
   std::fill(f.grid.begin(), f.grid.end(), 0.0);
   double* Q = reinterpret_cast<double*>(f.grid.data());  // interleaved re, im: Q[2k] = Re
   for (std::size_t i = 0; i < n; ++i) {
