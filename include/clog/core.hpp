@@ -11,6 +11,7 @@
 #include "clog/core/error.hpp"
 #include "clog/core/inlet_injector.hpp"
 #include "clog/core/integrator.hpp"
+#include "clog/core/multi_rate.hpp"
 #include "clog/core/neighbor_list.hpp"
 #include "clog/core/outlet.hpp"
 #include "clog/core/parallel.hpp"

@@ -119,72 +119,114 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
   const Material& mat = params_.particles;
   const ContactLaws& laws = params_.laws;
 
-  const int nthreads = thread_count(n, parallel_threshold);
-  if (nthreads > 1) {
-    thread_force_.resize(nthreads);
-    thread_torque_.resize(nthreads);
-  }
-  thread_contacts_.assign(nthreads, 0);
+  // One pair of the list (slot k, i < j in list order): its force and torques, or nothing when it
+  // neither touches nor holds a neck. Returns whether the pair is in contact.
+  auto pair_force = [&](std::size_t i, std::uint32_t j, std::uint32_t k, ContactResult& res) {
+    const Vec3 d = context.domain.displacement(x[i], x[j]);
+    const double touch = r[i] + r[j];
+    // The common case: apart and not attached; decided without a square root.
+    if (!active_[k] && d.squaredNorm() > touch * touch) return false;
+    const double distance = d.norm();
+    const double overlap = touch - distance;
+    // The pair's constants (R, m*, F_C, a_0, δ_C, ...) are derived once per list slot: the pair
+    // and its radii do not change until the list is rebuilt.
+    if (!constants_ready_[k]) {
+      pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), laws);
+      constants_ready_[k] = 1;
+    }
+    const ContactConstants& c = pair_constants_[k];
+    if (!in_contact(overlap, active_[k] != 0, c)) {
+      active_[k] = 0;  // the neck broke: the contact and its history end
+      pair_state_[k] = ContactState{};
+      return false;
+    }
+    active_[k] = 1;
+    const ContactKinematics kin{d / distance, overlap, v[i] - v[j], w[i], w[j], r[i], r[j]};
+    res = evaluate_contact(c, laws, kin, pair_state_[k], dt);
+    return true;
+  };
 
-  parallel_region(nthreads, [&](int t, int) {
-    // With one thread, write straight into the sink; otherwise into this thread's buffers.
-    Vec3* force = sink.force.data();
-    Vec3* torque = sink.torque.data();
-    if (nthreads > 1) {
-      thread_force_[t].assign(n, Vec3::Zero());
-      thread_torque_[t].assign(n, Vec3::Zero());
-      force = thread_force_[t].data();
-      torque = thread_torque_[t].data();
+  const CollisionSet* set = context.collision_set;
+  if (set != nullptr) {
+    // Multi-rate sub-step: only the pairs with a sub-stepped member, listed once per change of the
+    // members or of the list; forces reach the members only (the others hold still).
+    if (set->version != member_version_ || list.build_count() != member_list_build_ ||
+        particles.layout_version() != member_layout_) {
+      member_pairs_.clear();
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+          if (set->member[i] || set->member[neighbors[k]]) member_pairs_.push_back({std::uint32_t(i), k});
+      member_version_ = set->version;
+      member_list_build_ = list.build_count();
+      member_layout_ = particles.layout_version();
     }
     std::size_t contacts = 0;
-    // Contiguous chunks: the force arrays of neighbouring threads overlap little.
-    for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i) {
-      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const std::uint32_t j = neighbors[k];
-        const Vec3 d = context.domain.displacement(x[i], x[j]);
-        const double touch = r[i] + r[j];
-        // The common case: apart and not attached; decided without a square root.
-        if (!active_[k] && d.squaredNorm() > touch * touch) continue;
-        const double distance = d.norm();
-        const double overlap = touch - distance;
-        // The pair's constants (R, m*, F_C, a_0, δ_C, ...) are derived once per list slot: the
-        // pair and its radii do not change until the list is rebuilt.
-        if (!constants_ready_[k]) {
-          pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), laws);
-          constants_ready_[k] = 1;
-        }
-        const ContactConstants& c = pair_constants_[k];
-        if (!in_contact(overlap, active_[k] != 0, c)) {
-          active_[k] = 0;  // the neck broke: the contact and its history end
-          pair_state_[k] = ContactState{};
-          continue;
-        }
-        active_[k] = 1;
-        ++contacts;
-        const ContactKinematics kin{d / distance, overlap, v[i] - v[j], w[i], w[j], r[i], r[j]};
-        const ContactResult res = evaluate_contact(c, laws, kin, pair_state_[k], dt);
-        force[i] += res.force;
-        force[j] -= res.force;
-        torque[i] += res.torque_i;
-        torque[j] += res.torque_j;
+    ContactResult res;
+    for (const auto& [i, k] : member_pairs_) {
+      const std::uint32_t j = neighbors[k];
+      if (!pair_force(i, j, k, res)) continue;
+      ++contacts;
+      if (set->member[i]) {
+        sink.force[i] += res.force;
+        sink.torque[i] += res.torque_i;
+      }
+      if (set->member[j]) {
+        sink.force[j] -= res.force;
+        sink.torque[j] += res.torque_j;
       }
     }
-    thread_contacts_[t] = contacts;
-  });
-  if (nthreads > 1)
-    parallel_for(n, 0, [&](std::size_t i) {
-      for (int t = 0; t < nthreads; ++t) {
-        sink.force[i] += thread_force_[t][i];
-        sink.torque[i] += thread_torque_[t][i];
+    pair_contacts_ = contacts;
+  } else {
+    const int nthreads = thread_count(n, parallel_threshold);
+    if (nthreads > 1) {
+      thread_force_.resize(nthreads);
+      thread_torque_.resize(nthreads);
+    }
+    thread_contacts_.assign(nthreads, 0);
+
+    parallel_region(nthreads, [&](int t, int) {
+      // With one thread, write straight into the sink; otherwise into this thread's buffers.
+      Vec3* force = sink.force.data();
+      Vec3* torque = sink.torque.data();
+      if (nthreads > 1) {
+        thread_force_[t].assign(n, Vec3::Zero());
+        thread_torque_[t].assign(n, Vec3::Zero());
+        force = thread_force_[t].data();
+        torque = thread_torque_[t].data();
       }
+      std::size_t contacts = 0;
+      ContactResult res;
+      // Contiguous chunks: the force arrays of neighbouring threads overlap little.
+      for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i) {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const std::uint32_t j = neighbors[k];
+          if (!pair_force(i, j, k, res)) continue;
+          ++contacts;
+          force[i] += res.force;
+          force[j] -= res.force;
+          torque[i] += res.torque_i;
+          torque[j] += res.torque_j;
+        }
+      }
+      thread_contacts_[t] = contacts;
     });
-  pair_contacts_ = 0;
-  for (std::size_t c : thread_contacts_) pair_contacts_ += c;
+    if (nthreads > 1)
+      parallel_for(n, 0, [&](std::size_t i) {
+        for (int t = 0; t < nthreads; ++t) {
+          sink.force[i] += thread_force_[t][i];
+          sink.torque[i] += thread_torque_[t][i];
+        }
+      });
+    pair_contacts_ = 0;
+    for (std::size_t c : thread_contacts_) pair_contacts_ += c;
+  }
 
   // Particle–wall contacts (serial: few particles touch a wall at once).
   if (context.walls.empty()) return;
   const auto id = particles.id();
-  for (std::size_t i = 0; i < n; ++i)
+  const std::size_t wall_loop = set != nullptr ? set->members.size() : n;
+  for (std::size_t s = 0; s < wall_loop; ++s) {
+    const std::size_t i = set != nullptr ? set->members[s] : s;
     for (std::size_t wi = 0; wi < context.walls.size(); ++wi) {
       const WallProximity p = context.walls[wi]->proximity(x[i], context.domain);
       const double overlap = r[i] - p.distance;
@@ -210,6 +252,7 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
       sink.force[i] += res.force;
       sink.torque[i] += res.torque_i;
     }
+  }
 }
 
 void ContactEffect::save_state(BinaryWriter& out) const {

@@ -5,6 +5,7 @@ clog_add_module(core
     error.cpp
     inlet_injector.cpp
     integrator.cpp
+    multi_rate.cpp
     neighbor_list.cpp
     outlet.cpp
     particle_store.cpp

@@ -51,36 +51,45 @@ Effect& EffectScheduler::add(std::unique_ptr<Effect> effect, ParticleStore& part
 
 void EffectScheduler::compute_forces(const StepContext& context, ParticleStore& particles,
                                      TimerTable& timers) {
-  const bool torque = particles.has(OptionalField::torque);
   std::fill(particles.force().begin(), particles.force().end(), Vec3::Zero());
-  if (torque) std::fill(particles.torque().begin(), particles.torque().end(), Vec3::Zero());
+  if (particles.has(OptionalField::torque))
+    std::fill(particles.torque().begin(), particles.torque().end(), Vec3::Zero());
+  for (auto& slot : slots_) add_slot(slot, context, particles, {particles.force(), particles.torque()}, timers);
+}
 
-  for (auto& slot : slots_) {
-    ScopedTimer timer(timers, slot.timer);
-    const std::string& who = slot.effect->name();
-    if (slot.period == 1) {
-      slot.effect->add_forces(context, particles, {particles.force(), particles.torque()});
-      check_finite({particles.force(), particles.torque()}, particles, who);
-      continue;
-    }
-    const std::size_t n = particles.size();
-    const bool due = context.step % std::uint64_t(slot.period) == 0 ||
-                     slot.cached_layout != particles.layout_version();
-    if (due) {
-      slot.cached_force.assign(n, Vec3::Zero());
-      slot.cached_torque.assign(torque ? n : 0, Vec3::Zero());
-      ForceSink cache{slot.cached_force, slot.cached_torque};
-      slot.effect->add_forces(context, particles, cache);
-      check_finite(cache, particles, who);
-      slot.cached_layout = particles.layout_version();
-    }
-    auto f = particles.force();
-    for (std::size_t i = 0; i < n; ++i) f[i] += slot.cached_force[i];
-    if (torque) {
-      auto t = particles.torque();
-      for (std::size_t i = 0; i < n; ++i) t[i] += slot.cached_torque[i];
-    }
+void EffectScheduler::add_forces(EffectRate rate, const StepContext& context, const ParticleStore& particles,
+                                 ForceSink sink, TimerTable& timers) {
+  for (auto& slot : slots_)
+    if (slot.effect->rate() == rate) add_slot(slot, context, particles, sink, timers);
+}
+
+bool EffectScheduler::has_rate(EffectRate rate) const {
+  return std::any_of(slots_.begin(), slots_.end(), [&](const Slot& s) { return s.effect->rate() == rate; });
+}
+
+void EffectScheduler::add_slot(Slot& slot, const StepContext& context, const ParticleStore& particles,
+                               ForceSink sink, TimerTable& timers) {
+  ScopedTimer timer(timers, slot.timer);
+  const std::string& who = slot.effect->name();
+  if (slot.period == 1) {
+    slot.effect->add_forces(context, particles, sink);
+    check_finite(sink, particles, who);
+    return;
   }
+  const std::size_t n = particles.size();
+  const bool torque = !sink.torque.empty();
+  const bool due = context.step % std::uint64_t(slot.period) == 0 || slot.cached_layout != particles.layout_version();
+  if (due) {
+    slot.cached_force.assign(n, Vec3::Zero());
+    slot.cached_torque.assign(torque ? n : 0, Vec3::Zero());
+    ForceSink cache{slot.cached_force, slot.cached_torque};
+    slot.effect->add_forces(context, particles, cache);
+    check_finite(cache, particles, who);
+    slot.cached_layout = particles.layout_version();
+  }
+  for (std::size_t i = 0; i < n; ++i) sink.force[i] += slot.cached_force[i];
+  if (torque)
+    for (std::size_t i = 0; i < n; ++i) sink.torque[i] += slot.cached_torque[i];
 }
 
 bool EffectScheduler::needs_neighbors() const {

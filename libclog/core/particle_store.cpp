@@ -27,6 +27,11 @@ void ParticleStore::for_each_array(Self& self, F&& f) {
   if (self.has(OptionalField::torque)) f(self.torque_);
   if (self.has(OptionalField::charge)) f(self.charge_);
   if (self.has(OptionalField::orientation)) f(self.orientation_);
+  if (self.has(OptionalField::multi_rate)) {
+    f(self.collision_force_);
+    f(self.collision_torque_);
+    f(self.rest_state_);
+  }
 }
 
 std::uint64_t ParticleStore::add(const NewParticle& p) {
@@ -52,6 +57,11 @@ std::uint64_t ParticleStore::add(const NewParticle& p) {
   if (has(OptionalField::torque)) torque_.push_back(Vec3::Zero());
   if (has(OptionalField::charge)) charge_.push_back(p.charge);
   if (has(OptionalField::orientation)) orientation_.push_back(Eigen::Quaterniond::Identity());
+  if (has(OptionalField::multi_rate)) {
+    collision_force_.push_back(Vec3::Zero());
+    collision_torque_.push_back(Vec3::Zero());
+    rest_state_.push_back(RestState{});
+  }
   ++layout_version_;
   return next_id_++;
 }
@@ -103,6 +113,11 @@ void ParticleStore::enable(FieldSet fields) {
   if (fields.contains(OptionalField::charge) && !has(OptionalField::charge)) charge_.assign(n, 0.0);
   if (fields.contains(OptionalField::orientation) && !has(OptionalField::orientation))
     orientation_.assign(n, Eigen::Quaterniond::Identity());
+  if (fields.contains(OptionalField::multi_rate) && !has(OptionalField::multi_rate)) {
+    collision_force_.assign(n, Vec3::Zero());
+    collision_torque_.assign(n, Vec3::Zero());
+    rest_state_.assign(n, RestState{});
+  }
   enabled_ = enabled_ | fields;
 }
 
@@ -121,7 +136,7 @@ void ParticleStore::load(BinaryReader& in) {
   in.expect_tag("particles");
   const auto bits = in.read<std::uint8_t>();
   enabled_ = FieldSet();
-  for (auto f : {OptionalField::charge, OptionalField::torque, OptionalField::orientation})
+  for (auto f : {OptionalField::charge, OptionalField::torque, OptionalField::orientation, OptionalField::multi_rate})
     if (bits & static_cast<std::uint8_t>(f)) enabled_ = enabled_ | f;
   next_id_ = in.read<std::uint64_t>();
   for_each_array(*this, [&](auto& a) { in.read_array(a); });

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "clog/core/error.hpp"
 #include "clog/core/integrator.hpp"
 #include "clog/core/serialization.hpp"
@@ -19,6 +21,25 @@ Simulation::Simulation(const Domain& domain, const SimulationParams& params)
   if (params.sort_every_builds < 0)
     throw_out_of_range("Simulation", "sort_every_builds", params.sort_every_builds, ">= 0");
   timer_integrate_ = timers_.add("integrate (velocity Verlet)");
+  const MultiRateParams& mr = params.multi_rate;
+  if (!mr.enabled) return;
+  require_positive("Simulation multi_rate", "collision_step", mr.collision_step);
+  const double ratio = params.time_step / mr.collision_step;
+  if (!(ratio >= 1.0 - 1e-9) || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio > 1e7)
+    throw_out_of_range("Simulation multi_rate", "time_step / collision_step", ratio,
+                       "a whole number in [1, 1e7] (the particle step is a whole number of collision steps)");
+  substeps_ = static_cast<int>(std::lround(ratio));
+  if (!(mr.approach_factor >= 1.0) || !std::isfinite(mr.approach_factor))
+    throw_out_of_range("Simulation multi_rate", "approach_factor", mr.approach_factor, ">= 1");
+  require_non_negative("Simulation multi_rate", "contact_pad", mr.contact_pad);
+  if (mr.resting) {
+    require_positive("Simulation multi_rate", "rest_speed", mr.rest_speed);
+    require_positive("Simulation multi_rate", "rest_force", mr.rest_force);
+    if (mr.rest_steps < 1) throw_out_of_range("Simulation multi_rate", "rest_steps", mr.rest_steps, ">= 1");
+    if (mr.check_every < 0) throw_out_of_range("Simulation multi_rate", "check_every", mr.check_every, ">= 0");
+  }
+  particles_.enable(OptionalField::multi_rate);
+  timer_classify_ = timers_.add("multi-rate: rest and reach");
 }
 
 std::uint64_t Simulation::add_particle(const NewParticle& p) {
@@ -88,10 +109,12 @@ void Simulation::check_time_step() {
   if (params_.time_step_check == TimeStepCheck::off || time_step_warned_) return;
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     const auto stable = effects_[e].stable_time_step(particles_);
-    if (!stable || params_.time_step <= *stable) continue;
+    const bool collision = multi_rate() && effects_[e].rate() == EffectRate::collision;
+    const double step = collision ? collision_step() : params_.time_step;
+    if (!stable || step <= *stable) continue;
     const std::string message = fmt::format(
-        "Simulation: time_step = {:.4g} s exceeds the stable step {:.4g} s of effect '{}'",
-        params_.time_step, *stable, effects_[e].name());
+        "Simulation: {} = {:.4g} s exceeds the stable step {:.4g} s of effect '{}'",
+        collision ? "collision_step" : "time_step", step, *stable, effects_[e].name());
     if (params_.time_step_check == TimeStepCheck::error) throw Error(message);
     fmt::print(stderr, "warning: {} (results may be inaccurate or unstable)\n", message);
     time_step_warned_ = true;
@@ -100,6 +123,7 @@ void Simulation::check_time_step() {
 }
 
 void Simulation::step() {
+  if (multi_rate()) return step_multi_rate();
   const double dt = params_.time_step;
   if (step_ % 1000 == 0) check_time_step();
   if (!forces_current_) {

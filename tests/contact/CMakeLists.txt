@@ -4,4 +4,5 @@ clog_add_test_suite(contact
     test_impacts.cpp
     test_resistance.cpp
     test_history_stability.cpp
+    test_multi_rate.cpp
   LIBS clog::contact clog::io)

@@ -35,6 +35,7 @@ class ContactEffect final : public Effect {
   std::string name() const override { return "contact (JKR)"; }
   FieldSet required_fields() const override { return OptionalField::torque; }
   bool needs_neighbors() const override { return true; }
+  EffectRate rate() const override { return EffectRate::collision; }
   std::optional<double> stable_time_step(const ParticleStore& particles) const override;
   void add_forces(const StepContext& context, const ParticleStore& particles, ForceSink sink) override;
   void save_state(BinaryWriter& out) const override;
@@ -84,6 +85,13 @@ class ContactEffect final : public Effect {
   // Per-thread force and torque buffers for Newton's third law under OpenMP (allocated once).
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
   std::vector<std::size_t> thread_contacts_;
+  // Multi-rate sub-steps: the list slots (i, k) with a sub-stepped member, and what they were built for.
+  struct MemberPair {
+    std::uint32_t i, k;
+  };
+  std::vector<MemberPair> member_pairs_;
+  std::uint64_t member_version_ = ~std::uint64_t{0}, member_list_build_ = ~std::uint64_t{0},
+                member_layout_ = ~std::uint64_t{0};
 };
 
 }  // namespace clog::contact

@@ -20,14 +20,34 @@ class BinaryReader;
 class NeighborList;
 class Wall;
 
+/// Multi-rate stepping (clog/core/multi_rate.hpp): the particles sub-stepped at the collision step.
+/// A collision-rate effect evaluated with a CollisionSet adds forces only on its members, and only
+/// from pairs with at least one member; every other particle holds still during the sub-steps.
+struct CollisionSet {
+  std::span<const std::uint32_t> members;  ///< indices of the sub-stepped particles, ascending
+  std::span<const std::uint8_t> member;    ///< per particle: 1 if sub-stepped
+  std::uint64_t version = 0;               ///< changes whenever the members change
+};
+
 /// What an effect may read while it evaluates (read-only scene state of the current step).
 struct StepContext {
   const Domain& domain;
   const NeighborList* neighbors;  ///< null unless some registered effect asked for neighbours
   std::span<const std::unique_ptr<Wall>> walls;
   double time;         ///< s, time at which the forces are evaluated
-  double dt;           ///< s, particle time step
-  std::uint64_t step;  ///< index of the step being completed
+  double dt;           ///< s, the step of this effect's rate (Δt_p, or Δt_c inside the sub-steps)
+  std::uint64_t step;  ///< index of the particle step being completed
+  /// Null in single-rate stepping, and for particle-rate effects: every particle is evaluated.
+  const CollisionSet* collision_set = nullptr;
+};
+
+/// The rate at which multi-rate stepping evaluates an effect (DESIGN.md, "One coupled step"):
+/// slow forces (drag, Coulomb) once per particle step Δt_p and held over the sub-steps; contact
+/// forces at every collision sub-step Δt_c, on the particles that touch or are about to.
+/// Single-rate stepping evaluates every effect at every step.
+enum class EffectRate {
+  particle,   ///< evaluated once per particle step, on every particle
+  collision,  ///< evaluated at every collision sub-step, on the CollisionSet
 };
 
 /// Where an effect adds its contribution. For an effect refreshed every step these are the
@@ -56,7 +76,11 @@ class Effect {
   /// Evaluated every k-th particle step; its last result is reused (added again) in between.
   /// Slow long-range forces (Coulomb) use k > 1; the default is every step.
   virtual int refresh_period() const { return 1; }
-  /// Largest time step for which this effect is stable, s (nullopt: no limit).
+  /// Which step this effect is evaluated at under multi-rate stepping (see EffectRate); an effect
+  /// of rate `collision` must honour StepContext::collision_set.
+  virtual EffectRate rate() const { return EffectRate::particle; }
+  /// Largest time step for which this effect is stable, s (nullopt: no limit); under multi-rate
+  /// stepping it bounds the step of the effect's rate.
   virtual std::optional<double> stable_time_step(const ParticleStore&) const { return std::nullopt; }
 
   /// Called once when the effect is registered: validate against the scene, allocate.

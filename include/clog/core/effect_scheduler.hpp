@@ -24,6 +24,12 @@ class EffectScheduler {
   /// with refresh_period() = k > 1 are evaluated when step % k == 0 (or when particles were added
   /// or removed since) and their cached result is added otherwise.
   void compute_forces(const StepContext& context, ParticleStore& particles, TimerTable& timers);
+  /// Adds the contributions of the effects of one rate into `sink` (not zeroed first), with the
+  /// same refresh periods, timing and checks as compute_forces (multi-rate stepping).
+  void add_forces(EffectRate rate, const StepContext& context, const ParticleStore& particles, ForceSink sink,
+                  TimerTable& timers);
+  /// Whether any registered effect has this rate.
+  bool has_rate(EffectRate rate) const;
 
   bool needs_neighbors() const;
   /// Smallest stable time step over the effects (nullopt if none limits it).
@@ -46,6 +52,8 @@ class EffectScheduler {
     std::vector<Vec3> cached_force, cached_torque;
     std::uint64_t cached_layout = ~std::uint64_t{0};
   };
+  void add_slot(Slot& slot, const StepContext& context, const ParticleStore& particles, ForceSink sink,
+                TimerTable& timers);
   std::vector<Slot> slots_;
 };
 

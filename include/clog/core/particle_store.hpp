@@ -22,6 +22,10 @@ enum ParticleFlag : std::uint8_t {
   flag_in_contact = 1u << 0,  ///< touching another particle or a wall
   flag_deposited = 1u << 1,   ///< captured (held on a fiber or on the cake)
   flag_left_domain = 1u << 2, ///< crossed an open face; removed at the end of the step
+  /// Multi-rate stepping (clog/core/multi_rate.hpp): at rest in a deposit, not integrated until woken.
+  flag_at_rest = 1u << 3,
+  /// Multi-rate stepping: sub-stepped at the collision step Δt_c in the current particle step.
+  flag_collision_step = 1u << 4,
 };
 
 /// Fields that are allocated only when an effect asks for them (DESIGN.md "Particle store").
@@ -29,6 +33,9 @@ enum class OptionalField : std::uint8_t {
   charge = 1u << 0,       ///< electric charge q, C
   torque = 1u << 1,       ///< torque accumulator, N·m (needed by any effect that spins particles)
   orientation = 1u << 2,  ///< unit quaternion, integrated from the angular velocity
+  /// Multi-rate stepping (clog/core/multi_rate.hpp): the contact force and torque of the last
+  /// collision sub-step, and the RestState.
+  multi_rate = 1u << 3,
 };
 
 /// A set of OptionalField values.
@@ -45,6 +52,16 @@ class FieldSet {
   std::uint8_t bits_ = 0;
 };
 constexpr FieldSet operator|(OptionalField a, OptionalField b) { return FieldSet(a) | b; }
+
+/// What multi-rate stepping keeps per particle (clog/core/multi_rate.hpp): how many particle steps
+/// in a row it has been calm, and the slow load (force, torque) it carried when it came to rest,
+/// against which a change of load is measured.
+struct RestState {
+  Vec3 load_force = Vec3::Zero();   ///< N
+  Vec3 load_torque = Vec3::Zero();  ///< N·m
+  std::uint32_t calm_steps = 0;
+  std::uint32_t reserved = 0;
+};
 
 /// Everything needed to create one spherical particle (SI units).
 struct NewParticle {
@@ -112,6 +129,12 @@ class ParticleStore {
   std::span<const double> charge() const { return charge_; }
   std::span<Eigen::Quaterniond> orientation() { return orientation_; }  ///< empty unless enabled
   std::span<const Eigen::Quaterniond> orientation() const { return orientation_; }
+  std::span<Vec3> collision_force() { return collision_force_; }    ///< N; empty unless multi_rate
+  std::span<const Vec3> collision_force() const { return collision_force_; }
+  std::span<Vec3> collision_torque() { return collision_torque_; }  ///< N·m; empty unless multi_rate
+  std::span<const Vec3> collision_torque() const { return collision_torque_; }
+  std::span<RestState> rest_state() { return rest_state_; }        ///< empty unless multi_rate
+  std::span<const RestState> rest_state() const { return rest_state_; }
   std::span<const std::uint64_t> id() const { return id_; }
   std::span<std::uint8_t> flags() { return flags_; }
   std::span<const std::uint8_t> flags() const { return flags_; }
@@ -130,6 +153,8 @@ class ParticleStore {
   std::vector<Vec3> position_, velocity_, angular_velocity_, force_, torque_;
   std::vector<double> radius_, mass_, inertia_, charge_;
   std::vector<Eigen::Quaterniond> orientation_;
+  std::vector<Vec3> collision_force_, collision_torque_;
+  std::vector<RestState> rest_state_;
   std::vector<std::uint64_t> id_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint32_t> kept_;  // scratch of remove_flagged

@@ -27,6 +27,9 @@ template <class S, int R, int C, int O, int MR, int MC>
 inline constexpr bool is_bitwise_v<Eigen::Matrix<S, R, C, O, MR, MC>> = (R > 0 && C > 0);
 template <class S, int O>
 inline constexpr bool is_bitwise_v<Eigen::Quaternion<S, O>> = true;
+struct RestState;  // clog/core/particle_store.hpp
+template <>
+inline constexpr bool is_bitwise_v<RestState> = true;  // Vec3s and integers
 
 /// Appends trivially copyable values and arrays to a byte buffer (native byte order).
 class BinaryWriter {

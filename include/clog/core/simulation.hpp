@@ -10,6 +10,7 @@
 #include "clog/core/effect.hpp"
 #include "clog/core/effect_scheduler.hpp"
 #include "clog/core/inlet_injector.hpp"
+#include "clog/core/multi_rate.hpp"
 #include "clog/core/neighbor_list.hpp"
 #include "clog/core/outlet.hpp"
 #include "clog/core/particle_store.hpp"
@@ -36,11 +37,16 @@ struct SimulationParams {
   int sort_every_builds = 10;
   /// Checked at the first step and every 1000 steps (the particle set may change).
   TimeStepCheck time_step_check = TimeStepCheck::warn;
+  /// Per-particle rates (clog/core/multi_rate.hpp); off by default: every particle at time_step.
+  MultiRateParams multi_rate{};
 };
 
 /// The particle side of a scene (DESIGN.md "One coupled step", step 2): particles in a domain with
 /// walls, a set of effects, an optional inlet; each step() is one velocity-Verlet step
-/// (clog/core/integrator.hpp) with injection at the inlet and removal at open faces.
+/// (clog/core/integrator.hpp) with injection at the inlet and removal at open faces. With
+/// SimulationParams::multi_rate enabled, a step is one particle step Δt_p in which each particle
+/// moves at its own rate (clog/core/multi_rate.hpp); the store's force() and torque() then hold the
+/// slow forces only.
 ///
 /// Only what the scene registers exists: no neighbour list unless an effect needs neighbours, no
 /// inlet unless set_inlet() was called, one timer line per registered effect.
@@ -71,7 +77,13 @@ class Simulation {
 
   double time() const { return time_; }
   std::uint64_t step_count() const { return step_; }
+  /// The particle step: Δt_p (multi-rate), or the one step of every particle.
   double time_step() const { return params_.time_step; }
+  /// The collision sub-step Δt_c of multi-rate stepping; time_step() in single-rate stepping.
+  double collision_step() const { return multi_rate() ? params_.multi_rate.collision_step : params_.time_step; }
+  bool multi_rate() const { return params_.multi_rate.enabled; }
+  /// What multi-rate stepping did (zeros in single-rate stepping).
+  const MultiRateStats& multi_rate_stats() const { return stats_; }
   /// Smallest stable step the effects ask for (nullopt if none limits it).
   std::optional<double> stable_time_step() const { return effects_.stable_time_step(particles_); }
 
@@ -95,6 +107,17 @@ class Simulation {
   void update_neighbors();
   void check_time_step();
   void compute_forces(double t, std::uint64_t step);
+  void step_multi_rate();
+  // Multi-rate: the slow forces of every particle into force()/torque(); the contact forces of the
+  // members of `set` into collision_force()/collision_torque() (dt = 0: evaluated without
+  // advancing the contact history).
+  void compute_slow_forces(double t, std::uint64_t step);
+  void compute_fast_forces(const CollisionSet& set, double t, std::uint64_t step, double dt);
+  // Multi-rate: after the sub-steps, colliding particles that have been calm long enough rest.
+  void rest_calm_particles();
+  // Multi-rate: wakes resting particles and picks the colliding ones for the next step.
+  void classify();
+  void evaluate_joined_contacts(double t, std::uint64_t step);
 
   Domain domain_;
   SimulationParams params_;
@@ -112,6 +135,15 @@ class Simulation {
   std::uint64_t builds_since_sort_ = 0;
   bool forces_current_ = false;  // force() holds the forces of the current state
   bool time_step_warned_ = false;
+  // Multi-rate stepping (clog/core/multi_rate.hpp).
+  int substeps_ = 1;
+  double contact_pad_ = 0.0;
+  std::vector<std::uint32_t> members_, joined_;
+  std::vector<std::uint8_t> member_, joined_flag_, near_, struck_;
+  std::uint64_t member_version_ = 0;
+  MultiRateStats stats_;
+  std::size_t timer_classify_ = 0;
+  bool reach_warned_ = false;
 };
 
 }  // namespace clog

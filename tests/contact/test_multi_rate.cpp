@@ -1,0 +1,174 @@
+// Multi-rate particle stepping (clog/core/multi_rate.hpp) against the single-rate reference:
+// binary impacts, free flight under a slow force, and a resting deposit under a rising load.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+#include <clog/contact.hpp>
+#include <clog/core.hpp>
+
+#include "../support/test_effects.hpp"
+
+using namespace clog;
+using namespace clog::contact;
+using Approx = Catch::Detail::Approx;
+
+namespace {
+
+constexpr double rp = 1e-6, rho = 2500.0;
+
+Material silica(double surface_energy) {
+  return {.youngs_modulus = 2e8, .poisson_ratio = 0.33, .restitution = 0.7, .friction = 0.3,
+          .surface_energy = surface_energy};
+}
+
+// A load that rises linearly in time, F = rate · t (a particle-rate effect, like drag).
+class RisingLoad final : public Effect {
+ public:
+  explicit RisingLoad(const Vec3& rate) : rate_(rate) {}
+  std::string name() const override { return "rising load"; }
+  void add_forces(const StepContext& c, const ParticleStore& p, ForceSink sink) override {
+    for (std::size_t i = 0; i < p.size(); ++i) sink.force[i] += c.time * rate_;
+  }
+
+ private:
+  Vec3 rate_;
+};
+
+struct Scheme {
+  bool multi_rate;
+  bool resting;
+};
+
+// Δt_c from the contact's own stable step; Δt_p = 200 Δt_c under multi-rate stepping.
+SimulationParams params_for(const ContactEffect& probe, Scheme scheme, double rest_force) {
+  const double dc = probe.collision_time(rp, rho) / probe.params().safety_factor;
+  SimulationParams p{.time_step = dc, .neighbor_skin = 0.5 * rp, .sort_every_builds = 0};
+  if (scheme.multi_rate) {
+    p.time_step = 200 * dc;
+    p.multi_rate = {.enabled = true, .collision_step = dc, .resting = scheme.resting, .rest_speed = 1e-5,
+                    .rest_force = rest_force};
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("a binary impact rebounds under multi-rate stepping as under single-rate stepping") {
+  // The impact itself is integrated at Δt_c in both schemes, on the same grid of times, and free
+  // flight under no force is exact at any step: the rebound speeds agree but for round-off (one
+  // drift of Δt_p against 200 of Δt_c), which the stiff, adhesive contact amplifies to ~3e-9.
+  for (double speed : {0.2, 1.0}) {
+    double rebound[2];
+    std::uint64_t missed = 0, substeps = 0;
+    for (bool mr : {false, true}) {
+      const ContactParams cp{.particles = silica(1e-3), .walls = silica(1e-3), .laws = {}, .max_impact_speed = 1.0};
+      const ContactEffect probe(cp);
+      Simulation sim(Domain(Vec3(-20e-6, -10e-6, -10e-6), Vec3(20e-6, 10e-6, 10e-6), {false, false, false}),
+                     params_for(probe, {mr, false}, 0.0));
+      sim.add_effect<ContactEffect>(cp);
+      sim.add_particle({.position = Vec3(-3 * rp, 0, 0), .velocity = Vec3(0.5 * speed, 0, 0), .radius = rp,
+                        .density = rho});
+      sim.add_particle({.position = Vec3(3 * rp, 0, 0), .velocity = Vec3(-0.5 * speed, 0, 0), .radius = rp,
+                        .density = rho});
+      sim.run_until(4 * rp / speed + 2e-6);  // 2 r_p of approach, the contact, and a flight apart
+      const auto v = sim.particles().velocity();
+      const std::size_t a = sim.particles().id()[0] == 0 ? 0 : 1;
+      rebound[mr] = (v[1 - a] - v[a])[0];
+      missed = sim.multi_rate_stats().missed_contacts;
+      substeps = sim.multi_rate_stats().collision_substeps;
+    }
+    INFO("impact speed " << speed << " m/s: rebound " << rebound[0] << " (single-rate), " << rebound[1]
+                         << " (multi-rate)");
+    REQUIRE(rebound[0] > 0.0);  // they separated
+    CHECK(rebound[1] == Approx(rebound[0]).epsilon(1e-7));
+    CHECK(missed == 0);
+    CHECK(substeps > 0);
+  }
+}
+
+TEST_CASE("free flight under a slow force is one velocity-Verlet step of the particle step") {
+  // A particle in a harmonic trap that never touches anything: multi-rate stepping at Δt_p must be
+  // the single-rate scheme at Δt_p (the same arithmetic, 1e-14), and that is within Verlet's phase
+  // error ω²Δt²/24 per radian of the analytic x(t) = A cos ωt.
+  const ContactParams cp{.particles = silica(1e-3), .walls = silica(1e-3), .laws = {}, .max_impact_speed = 1.0};
+  const ContactEffect probe(cp);
+  const SimulationParams multi = params_for(probe, {true, true}, 1e-12);
+  const double dt = multi.time_step, m = 4.0 / 3.0 * pi * rp * rp * rp * rho;
+  const double omega = 0.05 / dt, k = m * omega * omega, amplitude = 5 * rp, t_end = 40 / omega;
+  double x[2];
+  for (bool mr : {false, true}) {
+    SimulationParams p = multi;
+    if (!mr) {
+      p.multi_rate = {};
+      p.time_step_check = TimeStepCheck::off;  // the contact's step is not needed: nothing touches
+    }
+    Simulation sim(Domain(Vec3(-20e-6, -10e-6, -10e-6), Vec3(20e-6, 10e-6, 10e-6), {false, false, false}), p);
+    sim.add_effect<ContactEffect>(cp);
+    sim.add_effect<testing::HarmonicTrap>(k, Vec3::Zero());
+    sim.add_particle({.position = Vec3(amplitude, 0, 0), .radius = rp, .density = rho});
+    sim.run_until(t_end);
+    x[mr] = sim.particles().position()[0][0];
+  }
+  CHECK(x[1] == Approx(x[0]).epsilon(1e-14));
+  const double phase_error = omega * t_end * std::pow(omega * dt, 2) / 24.0;
+  CHECK(std::abs(x[1] - amplitude * std::cos(omega * t_end)) < 2.0 * amplitude * phase_error);
+}
+
+TEST_CASE("a resting deposit under a rising load wakes and compacts as the resolved one does") {
+  // Three particles stacked on a plane wall, pressed into it by a load rising from zero: after the
+  // adhesive snap-in the stack compresses further as the load grows. Under multi-rate stepping
+  // the particles come to rest, are woken each time their load has changed by rest_force, and
+  // settle again; the compression by the load (from 10 % of the run to its end) must follow the
+  // resolved run. Tolerance: the compression that rest_force leaves unfollowed, rest_force / k_N
+  // with k_N ≈ 20 N/m at the JKR equilibrium (ContactEffect::collision_time's stiffness), plus
+  // 2 % of the compression.
+  // The load changes by rest_force in ~10 particle steps, so that the particles can rest between
+  // wakes; it reaches 2e-8 N, near the pull-off force F_C, after 0.2 ms.
+  const double rest_force = 1e-10;
+  const Vec3 rate(0, 0, -1e-4);  // N/s
+  const double t_end = 2e-4;
+  double top[2], squeeze[2];
+  std::uint64_t woken = 0, rested = 0, missed = 0;
+  double colliding_share = 0.0;
+  for (bool mr : {false, true}) {
+    const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 0.4};
+    const ContactEffect probe(cp);
+    Simulation sim(Domain(Vec3(-10e-6, -10e-6, 0), Vec3(10e-6, 10e-6, 20e-6), {true, true, false}),
+                   params_for(probe, {mr, true}, rest_force));
+    sim.add_wall(std::make_unique<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1)));
+    sim.add_effect<ContactEffect>(cp);
+    sim.add_effect<RisingLoad>(rate);
+    for (int k = 0; k < 3; ++k)
+      sim.add_particle({.position = Vec3(0, 0, rp * (1 + 2 * k)), .radius = rp, .density = rho});
+    std::uint64_t colliding = 0, steps = 0;
+    auto stack_top = [&] {
+      double z_top = 0.0;
+      for (const Vec3& x : sim.particles().position()) z_top = std::max(z_top, x[2]);
+      return z_top;
+    };
+    double early = 0.0;
+    while (sim.time() < t_end - 0.5 * sim.time_step()) {
+      sim.step();
+      colliding += sim.multi_rate_stats().colliding;
+      ++steps;
+      if (early == 0.0 && sim.time() >= 0.1 * t_end) early = stack_top();
+    }
+    top[mr] = stack_top();
+    squeeze[mr] = early - top[mr];
+    if (mr) {
+      woken = sim.multi_rate_stats().woken_load + sim.multi_rate_stats().woken_check;
+      rested = sim.multi_rate_stats().rested;
+      missed = sim.multi_rate_stats().missed_contacts;
+      colliding_share = double(colliding) / double(3 * steps);
+    }
+  }
+  INFO("top of the stack: " << top[0] << " m (resolved), " << top[1] << " m (multi-rate); compression by the load "
+                            << squeeze[0] << " m (resolved), " << squeeze[1] << " m (multi-rate); rested " << rested
+                            << ", woken " << woken << ", share of particle steps sub-stepped " << colliding_share);
+  REQUIRE(squeeze[0] > 0.0);
+  CHECK(std::abs(squeeze[1] - squeeze[0]) < rest_force / 20.0 + 0.02 * squeeze[0]);
+  CHECK(rested > 0);
+  CHECK(woken > 0);
+  CHECK(missed == 0);
+  CHECK(colliding_share < 1.0);
+}
