@@ -83,6 +83,11 @@ struct Parameters {
   std::string coulomb_method = "auto";        // slab method in yz: auto (by expected charges), ewald, pme
   std::string coulomb_images = "open";        // which images the Coulomb sum includes: open, shell, all (README)
   int max_substeps = 10000;                   // cap on particle steps per fluid step
+  std::string stepping = "multi-rate";        // multi-rate (per-particle rates) or single-rate (the reference)
+  double particle_step_in_collision = 0.0;    // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
+  double fluid_step_tilde = 0.0;              // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit)
+  double rest_speed_in_U0 = 1e-3;             // multi-rate: a calm particle is slower than this × U0
+  double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
   double clog_window_tilde = 10.0;            // clogged: nothing through the gap for this long (t~)
   std::vector<int> snapshots;                 // N_dep at which to save the deposit and the gas (Figs. 6, 9)
   double t_end_tilde = 12.0;                  // in r_f / U0
@@ -132,6 +137,11 @@ Parameters parse(int argc, char** argv) {
     else if (key == "--coulomb-method") p.coulomb_method = value();
     else if (key == "--coulomb-images") p.coulomb_images = value();
     else if (key == "--max-substeps") p.max_substeps = int(integer(value(), 1, 1e6));
+    else if (key == "--stepping") p.stepping = value();
+    else if (key == "--particle-step") p.particle_step_in_collision = integer(value(), 1, 1e5);
+    else if (key == "--fluid-step") p.fluid_step_tilde = number(value());
+    else if (key == "--rest-speed") p.rest_speed_in_U0 = number(value());
+    else if (key == "--rest-force") p.rest_force_in_stokes = number(value());
     else if (key == "--clog-window") p.clog_window_tilde = number(value());
     else if (key == "--kernel-width") p.kernel_in_rp = number(value());
     else if (key == "--one-way") p.two_way = false;
@@ -184,6 +194,12 @@ Parameters parse(int argc, char** argv) {
   if (p.coulomb_images != "all" && p.coulomb_method != "auto")
     throw Error(fmt::format("option --coulomb-method {} needs --coulomb-images all (open and shell are "
                             "direct image sums)", p.coulomb_method));
+  if (p.stepping != "multi-rate" && p.stepping != "single-rate")
+    throw Error(fmt::format("option --stepping: '{}' is out of range (valid: multi-rate or single-rate)", p.stepping));
+  if (p.fluid_step_tilde != 0.0)
+    require_in_range("--fluid-step", "fluid step (in r_f/U0; 0: the Courant limit)", p.fluid_step_tilde, 1e-4, 1.0);
+  require_in_range("--rest-speed", "rest speed (in U0)", p.rest_speed_in_U0, 1e-8, 0.1);
+  require_in_range("--rest-force", "rest force (in 6 pi mu r_p U0)", p.rest_force_in_stokes, 1e-6, 10.0);
   if (p.output.empty()) throw Error("option --output: the folder name is empty");
   return p;
 }
@@ -295,10 +311,11 @@ DragBudget drag_budget(drag::DragEffect& probe, const drag::GasSampler& gas, con
 std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
-                     "clog_window = {}, seed = {}",
+                     "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, rest = {} U0 {} F_St",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
-                     p.clog_window_tilde, p.seed);
+                     p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
+                     p.rest_speed_in_U0, p.rest_force_in_stokes);
 }
 
 void claim_output_folder(const Parameters& p) {
@@ -393,36 +410,54 @@ int main(int argc, char** argv) try {
                              .restitution = par.restitution, .friction = par.friction,
                              .surface_energy = par.surface_energy};
   auto sampler = std::make_shared<coupling::GridGasSampler>(gas);
-  std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(std::make_unique<contact::ContactEffect>(
-      contact::ContactParams{.particles = material, .walls = material, .laws = {}, .max_impact_speed = 4 * par.U0}));
-  effects.push_back(std::make_unique<drag::DragEffect>(drag::GasProperties{par.mu, par.rho_f}, sampler,
-                                                       drag::make_drag_closure("benyahia")));
+  auto contact = std::make_unique<contact::ContactEffect>(
+      contact::ContactParams{.particles = material, .walls = material, .laws = {}, .max_impact_speed = 4 * par.U0});
+  auto drag = std::make_unique<drag::DragEffect>(drag::GasProperties{par.mu, par.rho_f}, sampler,
+                                                 drag::make_drag_closure("benyahia"));
+  // The rates (DESIGN.md, "One coupled step"): the collision step Δt_c resolves the JKR contact
+  // (0.9 × its stable step). Single-rate stepping moves every particle at Δt_c; multi-rate
+  // stepping moves free particles at Δt_p = n Δt_c, a twentieth of the drag's relaxation time
+  // (rotational, τ_Ω ≈ 9 μs at r_p = 1 μm) and of the time to travel 0.05 r_p at 4 U0, whichever
+  // is shorter, and sub-steps at Δt_c only the particles that touch or are about to.
+  ParticleStore probe;
+  probe.add({.radius = rp, .density = par.rho_p});
+  const double dt_c = 0.9 * contact->stable_time_step(probe).value();
+  const bool multi_rate = par.stepping == "multi-rate";
+  double substeps = 1.0;
+  if (multi_rate) {
+    const double tau = 0.5 * drag->stable_time_step(probe).value();  // the stable step is 2τ
+    substeps = par.particle_step_in_collision > 0
+                   ? par.particle_step_in_collision
+                   : std::max(1.0, std::floor(std::min(0.05 * tau, 0.05 * rp / (4 * par.U0)) / dt_c));
+  }
+  const double dt_p = substeps * dt_c;
+  // The Coulomb field is refreshed every --coulomb-refresh collision steps' worth of time.
+  const int coulomb_period = std::max(1, int(std::lround(par.coulomb_refresh / substeps)));
+  SimulationParams stepping{.time_step = dt_p, .neighbor_skin = 0.5 * rp};
+  if (multi_rate) {
+    const double stokes_drag = 6 * units::pi * par.mu * rp * par.U0;
+    stepping.multi_rate = {.enabled = true, .collision_step = dt_c, .rest_speed = par.rest_speed_in_U0 * par.U0,
+                           .rest_force = par.rest_force_in_stokes * stokes_drag};
+  }
+  Simulation sim(domain, stepping);
+  sim.add_wall(std::make_unique<CylinderWall>(axis, Vec3(0, 0, 1), par.rf()));
+  sim.add_effect(std::move(contact));
+  drag::DragEffect& drag_effect = static_cast<drag::DragEffect&>(sim.add_effect(std::move(drag)));
   if (q != 0.0) {
     electrostatics::FieldMethodParams field{.method = par.coulomb_method, .periodicity = electrostatics::Periodicity::yz,
                                             .images = electrostatics::image_treatment_from_name(par.coulomb_images),
                                             .box_lo = domain.lo(), .box_hi = domain.hi(), .accuracy = 1e-4,
                                             .permittivity = par.eps, .expected_charges = 2000};
-    effects.push_back(std::make_unique<electrostatics::CoulombEffect>(field, par.coulomb_refresh));
+    sim.add_effect<electrostatics::CoulombEffect>(field, coulomb_period);
   }
-  ParticleStore probe;
-  probe.add({.radius = rp, .density = par.rho_p});
-  double stable = std::numeric_limits<double>::infinity();
-  for (const auto& e : effects) stable = std::min(stable, e->stable_time_step(probe).value_or(stable));
-  Simulation sim(domain, {.time_step = 0.9 * stable, .neighbor_skin = 0.5 * rp});
-  sim.add_wall(std::make_unique<CylinderWall>(axis, Vec3(0, 0, 1), par.rf()));
-  drag::DragEffect* drag_effect = nullptr;
-  for (auto& e : effects) {
-    Effect& added = sim.add_effect(std::move(e));
-    if (auto* d = dynamic_cast<drag::DragEffect*>(&added)) drag_effect = d;
-  }
-  // The inlet: particles seeded at x = r_p with the gas velocity, injected every 50 steps.
+  // The inlet: particles seeded at x = r_p with the gas velocity, injected every 50 collision
+  // steps' worth of time (every particle step under multi-rate stepping).
   sim.set_inlet({.plane = rp, .volume_fraction = par.volume_fraction, .velocity = Vec3(par.U0, 0, 0),
                  .radius_min = rp, .radius_max = rp, .density = par.rho_p, .charge = q, .seed = par.seed},
-                50);
-  drag::DragEffect drag_probe(drag_effect->gas(), sampler, drag::make_drag_closure(drag_effect->closure().name()),
+                std::max(1, int(std::lround(50 / substeps))));
+  drag::DragEffect drag_probe(drag_effect.gas(), sampler, drag::make_drag_closure(drag_effect.closure().name()),
                               {.rotational = false});
-  coupling::TwoWayCoupling coupling(gas, sim, sampler, *drag_effect,
+  coupling::TwoWayCoupling coupling(gas, sim, sampler, drag_effect,
                                     {.kernel_half_width = par.kernel_in_rp * rp, .two_way = par.two_way,
                                      .max_substeps = par.max_substeps});
   std::vector<std::byte> driver_state;  // the measurements' state at the checkpoint (below)
@@ -479,13 +514,12 @@ int main(int argc, char** argv) try {
     io::write_checkpoint(checkpoint, sim, gas, state.bytes());
   };
   const double t_end = par.t_end_tilde * par.time_unit();
-  const double dt_p = sim.time_step();
-  fmt::print("  particle step {:.3g} s (contact-resolving), charge {:.3g} C, Coulomb every {} steps, "
-             "t_end = {} r_f/U0 = {:.3g} s\n",
-             dt_p, q, par.coulomb_refresh, par.t_end_tilde, t_end);
+  fmt::print("  {} stepping: particle step {:.3g} s, collision step {:.3g} s, charge {:.3g} C, Coulomb every {} "
+             "particle steps, t_end = {} r_f/U0 = {:.3g} s\n",
+             par.stepping, dt_p, dt_c, q, coulomb_period, par.t_end_tilde, t_end);
 
-  // Step 5: the coupled loop; the fluid step follows the gas's advective limit (Courant 1/2),
-  // capped at --max-substeps particle steps.
+  // Step 5: the coupled loop; the fluid step is --fluid-step, or the gas's advective limit
+  // (Courant 1/2), capped at --max-substeps particle steps.
   ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off : ProgressReporter::Mode::automatic);
   const double frame_interval = t_end / par.frames;
   double next_frame = sim.time();
@@ -517,7 +551,8 @@ int main(int argc, char** argv) try {
     // Equal fluid steps, each a whole number of particle steps, that end on t_end: no short last
     // step (a short step magnifies the inertia of the inlet's gas-flux changes, ∝ 1/Δt_f).
     const double left = std::round((t_end - sim.time()) / dt_p) * dt_p;
-    const double limit = std::min(gas.stable_time_step(), par.max_substeps * dt_p);
+    const double limit = std::min(par.fluid_step_tilde > 0 ? par.fluid_step_tilde * par.time_unit() : gas.stable_time_step(),
+                                  par.max_substeps * dt_p);
     const double steps_left = std::max(1.0, std::ceil(left / limit - 1e-9));
     const double dt_f = std::max(dt_p, std::floor(left / steps_left / dt_p + 0.5) * dt_p);
     const double particles_before = sim.timers().total_seconds();
@@ -607,6 +642,15 @@ int main(int argc, char** argv) try {
                                : fmt::format("not clogged (clogged means: nothing through the gap for {} t~)", par.clog_window_tilde));
   fmt::print("  wrote {} ({} frames), {}, {}, {}\n", particle_frames.collection_path().string(),
              particle_frames.frame_count(), gas_frames.collection_path().string(), series.path().string(), checkpoint);
+  if (multi_rate) {
+    const MultiRateStats& m = sim.multi_rate_stats();
+    fmt::print("  multi-rate stepping: {:.3g} colliding particle sub-steps ({:.3g} per particle step); at the end {} free, "
+               "{} colliding, {} at rest; came to rest {} times, woken {} times (struck {}, load {}, check {}); "
+               "missed contacts {}\n",
+               double(m.collision_substeps), double(m.collision_substeps) / std::max<double>(1, sim.step_count()),
+               m.free, m.colliding, m.resting, m.rested, m.woken_struck + m.woken_load + m.woken_check,
+               m.woken_struck, m.woken_load, m.woken_check, m.missed_contacts);
+  }
   TimerTable table = sim.timers();  // the particle stages, then the gas
   for (const auto& e : gas_timers.entries()) {
     const std::size_t k = table.add(e.name);
