@@ -647,7 +647,7 @@ int main(int argc, char** argv) try {
     fmt::print("  multi-rate stepping: {:.3g} colliding particle sub-steps ({:.3g} per particle step); at the end {} free, "
                "{} colliding, {} at rest; came to rest {} times, woken {} times (struck {}, load {}, check {}); "
                "missed contacts {}\n",
-               double(m.collision_substeps), double(m.collision_substeps) / std::max<double>(1, sim.step_count()),
+               double(m.collision_substeps), double(m.collision_substeps) / std::max(1.0, double(sim.step_count())),
                m.free, m.colliding, m.resting, m.rested, m.woken_struck + m.woken_load + m.woken_check,
                m.woken_struck, m.woken_load, m.woken_check, m.missed_contacts);
   }

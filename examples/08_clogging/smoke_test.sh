@@ -12,7 +12,7 @@ out=$2
 capture=$3
 rm -rf "$out"
 mkdir -p "$out"
-"$exe" --t-end 0.1 --grid-spacing 5 --frames 2 --snapshots 0 --output "$out/run" --quiet > "$out/run.log"
+"$exe" --t-end 0.1 --grid-spacing 5 --fluid-step 0.05 --frames 2 --snapshots 0 --output "$out/run" --quiet > "$out/run.log"
 for f in particles.pvd gas.pvd series.csv final.ckpt snapshot_ndep_0.gas snapshot_ndep_0_deposit.csv; do
   [[ -s "$out/run/$f" ]] || { echo "FAIL: missing $out/run/$f"; exit 1; }
 done
@@ -34,18 +34,18 @@ awk '$1 == "0.000" { found = 1; if ($4 != "0.0000" && $4 != "0.3333") { print "F
      END { if (!found) { print "FAIL: no eta row"; exit 1 } }' "$out/capture.log"
 # Restart from the checkpoint and continue: the series, its rows and the measurements are those of
 # a straight run to the same end (bit for bit: the checkpoint holds everything the next step reads,
-# and here both runs take fluid steps of 5e-6 s, the --max-substeps cap).
-"$exe" --t-end 0.15 --grid-spacing 5 --frames 2 --output "$out/run" --restart "$out/run/final.ckpt" --quiet \
+# the sub-stepped set and the particles at rest included, and both runs take fluid steps of 5e-6 s).
+"$exe" --t-end 0.15 --grid-spacing 5 --fluid-step 0.05 --frames 2 --output "$out/run" --restart "$out/run/final.ckpt" --quiet \
   > "$out/restart.log"
 grep -q "restarted from" "$out/restart.log" || { echo "FAIL: restart"; exit 1; }
-"$exe" --t-end 0.15 --grid-spacing 5 --frames 2 --output "$out/straight" --quiet > "$out/straight.log"
+"$exe" --t-end 0.15 --grid-spacing 5 --fluid-step 0.05 --frames 2 --output "$out/straight" --quiet > "$out/straight.log"
 diff <(grep -v '^#' "$out/run/series.csv") <(grep -v '^#' "$out/straight/series.csv") > /dev/null ||
   { echo "FAIL: the restarted series differs from the straight run's"; exit 1; }
 diff <(grep "injected" "$out/restart.log") <(grep "injected" "$out/straight.log") > /dev/null ||
   { echo "FAIL: the restarted summary differs from the straight run's"; exit 1; }
 grep -c 'DataSet' "$out/run/gas.pvd" | grep -q '^[3-9]' || { echo "FAIL: the gas series did not continue"; exit 1; }
 # A folder holding another run is refused, and replaced with --overwrite.
-if "$exe" --t-end 0.1 --grid-spacing 5 --seed 2 --output "$out/run" --quiet 2> "$out/err.txt" > /dev/null; then
+if "$exe" --t-end 0.1 --grid-spacing 5 --fluid-step 0.05 --seed 2 --output "$out/run" --quiet 2> "$out/err.txt" > /dev/null; then
   echo "FAIL: accepted a folder holding another run"; exit 1
 fi
 grep -q "holds another run" "$out/err.txt" || { echo "FAIL: message for another run's folder"; cat "$out/err.txt"; exit 1; }
@@ -68,7 +68,8 @@ stopped_at=$(sed -n 's/.*at t~ = \([0-9.]*\).*/\1/p' "$out/stop.txt")
 grep -q "k/k0 = " "$out/resumed.log" || { echo "FAIL: the resumed run did not finish"; exit 1; }
 # Bad input: refused, naming the option and the valid range.
 for bad in "--t-end -1" "--grid-spacing 3" "--frames 0" "--kappa-q x" "--volume-fraction 0.5" "--snapshots 1,x" \
-           "--clog-window 0" "--particle-radius 20" "--adhesion-parameter 0.5"; do
+           "--clog-window 0" "--particle-radius 20" "--adhesion-parameter 0.5" "--stepping fast" "--fluid-step 5" \
+           "--rest-speed 0" "--particle-step 0.5"; do
   if "$exe" $bad --output "$out/bad" 2> "$out/err.txt"; then echo "FAIL: accepted $bad"; exit 1; fi
   grep -q -- "${bad%% *}" "$out/err.txt" || { echo "FAIL: message for $bad does not name the option:"; cat "$out/err.txt"; exit 1; }
 done

@@ -221,6 +221,17 @@ void Simulation::load(BinaryReader& in) {
   if (inlet_) inlet_->load(in);
   outlet_.load(in);
   effects_.load(in, particles_);
+  if (multi_rate()) {  // the sub-stepped set, as the flags record it (its forces are in the store)
+    const auto flags = particles_.flags();
+    member_.assign(flags.size(), 0);
+    members_.clear();
+    for (std::size_t i = 0; i < flags.size(); ++i)
+      if (flags[i] & flag_collision_step) {
+        member_[i] = 1;
+        members_.push_back(static_cast<std::uint32_t>(i));
+      }
+    member_version_ += 2;
+  }
 }
 
 }  // namespace clog
