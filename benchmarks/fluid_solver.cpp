@@ -234,7 +234,8 @@ void pore_steps(const Options& opt) {
       // The stand-alone pressure solve, on the clean start's divergence.
       fl::MultigridCG psolver(pressure_operator(gas),
                               fl::MultigridCG::Settings{.tolerance = kPressureTolerance,
-                                                        .max_iterations = kPressureMaxIterations});
+                                                        .max_iterations = kPressureMaxIterations,
+                                                        .coarse_correction = 1.8});  // as GasSolver's
       const std::vector<double> rhs = projection_rhs(gas, psolver);
       std::vector<double> x(rhs.size());
       std::vector<double> ptimes;

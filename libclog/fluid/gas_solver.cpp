@@ -101,7 +101,8 @@ GasSolver::GasSolver(const Domain& domain, GasProperties gas, FlowBoundaries bou
       settings_(settings),
       stencil_(make_stencils(grid_, boundaries_, obstacles_)),
       pressure_solver_(pressure_operator(grid_, stencil_, boundaries_),
-                       MultigridCG::Settings{.tolerance = settings.pressure_tolerance, .max_iterations = settings.max_iterations}) {
+                       MultigridCG::Settings{.tolerance = settings.pressure_tolerance, .max_iterations = settings.max_iterations,
+                                             .coarse_correction = 1.8}) {
   require_positive("GasSolver", "velocity_tolerance", settings.velocity_tolerance);
   for (int a = 0; a < 3; ++a) require_finite("GasSolver", "body_force", settings.body_force[a]);
   velocity_ = FaceField(grid_);

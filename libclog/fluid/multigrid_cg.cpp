@@ -73,6 +73,7 @@ double dot(std::span<const double> a, std::span<const double> b) {
 
 MultigridCG::MultigridCG(CellOperator finest, Settings settings) : settings_(settings) {
   require_positive("MultigridCG", "tolerance", settings.tolerance);
+  require_in_range("MultigridCG", "coarse_correction", settings.coarse_correction, 0.5, 2.0);
   if (settings.max_iterations < 1)
     throw_out_of_range("MultigridCG", "max_iterations", settings.max_iterations, ">= 1");
   const std::size_t n0 = volume(finest.cells);
@@ -330,11 +331,12 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
       for (int i = 0; i < nf[0]; ++i)
         coarse.b[linear(nc, i >> shift[0], j >> shift[1], k >> shift[2])] += r[linear(nf, i, j, k)];
   v_cycle(l + 1, coarse.x.data(), coarse.b.data());
+  const double correction = settings_.coarse_correction;
   for (int k = 0; k < nf[2]; ++k)
     for (int j = 0; j < nf[1]; ++j)
       for (int i = 0; i < nf[0]; ++i) {
         const std::size_t c = linear(nf, i, j, k);
-        if (level.diag[c] > 0.0) x[c] += coarse.x[linear(nc, i >> shift[0], j >> shift[1], k >> shift[2])];
+        if (level.diag[c] > 0.0) x[c] += correction * coarse.x[linear(nc, i >> shift[0], j >> shift[1], k >> shift[2])];
       }
   // Post-smoothing with the same symmetric smoother keeps the cycle symmetric.
   smooth(level, x, b, settings_.smoothing_sweeps);
