@@ -14,6 +14,7 @@ import sys
 STAGES = [  # timing-table stages of clog_clogging, by the start of their names
     ("integrate", "integrate"), ("contact", "contact"), ("drag", "drag"), ("coulomb", "coulomb"),
     ("neighbours", "neighbour"), ("rest_and_reach", "multi-rate"), ("gas_steps", "gas step"),
+    ("gas_deposition", "gas: deposition"),
     ("gas_clean_pore", "gas: clean"),
 ]
 COLUMNS = (["config", "seed", "wall_s", "load"] + [f"{s}_s" for s, _ in STAGES] +

@@ -205,58 +205,6 @@ Parameters parse(int argc, char** argv) {
 }
 
 // -------------------------------------------------------------------------------------------------
-// Step 4 helper: a particle touches a wall when its centre is within 1 % of its radius of the
-// surface (the deposit's and the drag budget's one contact rule).
-// -------------------------------------------------------------------------------------------------
-bool touches_a_wall(const Simulation& sim, const Vec3& x, double r) {
-  for (const auto& wall : sim.walls())
-    if (wall->proximity(x, sim.domain()).distance <= 1.01 * r) return true;
-  return false;
-}
-
-// -------------------------------------------------------------------------------------------------
-// Step 4 helper: the deposit is what is held on the fiber — particles slower than 1% of U0 that
-// touch the fiber, or touch (within 1% of contact) a particle that is itself deposited. Flags are
-// recomputed each time, so a particle swept off again stops counting.
-// -------------------------------------------------------------------------------------------------
-std::size_t mark_deposit(Simulation& sim, double speed_limit) {
-  auto& p = sim.particles();
-  auto flags = p.flags();
-  const auto x = p.position();
-  const auto v = p.velocity();
-  const auto r = p.radius();
-  // Union–find over touching pairs of slow particles (each pair once, from the neighbour list).
-  std::vector<std::uint32_t> parent(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) parent[i] = static_cast<std::uint32_t>(i);
-  auto root = [&](std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  const NeighborList& list = *sim.neighbors();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (v[i].norm() > speed_limit) continue;
-    for (std::uint32_t j : list.neighbors_of(i)) {
-      if (v[j].norm() > speed_limit) continue;
-      const double touch = 1.01 * (r[i] + r[j]);
-      if (sim.domain().displacement(x[i], x[j]).squaredNorm() <= touch * touch)
-        parent[root(static_cast<std::uint32_t>(i))] = root(j);
-    }
-  }
-  std::vector<std::uint8_t> held(p.size(), 0);  // per root: does the cluster touch a fiber?
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (v[i].norm() > speed_limit) continue;
-    if (touches_a_wall(sim, x[i], r[i])) held[root(static_cast<std::uint32_t>(i))] = 1;
-  }
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const bool d = v[i].norm() <= speed_limit && held[root(static_cast<std::uint32_t>(i))];
-    flags[i] = static_cast<std::uint8_t>(d ? (flags[i] | flag_deposited) : (flags[i] & ~flag_deposited));
-    n += d;
-  }
-  return n;
-}
-
-// -------------------------------------------------------------------------------------------------
 // Step 4 helper: a snapshot for the capture measurements on the run's own state (Sec. III B:
 // "the positions of deposited particles and the flow field are output"): the deposited particles
 // as CSV (x,y,z,r,q; SI) and the gas (velocity, pressure, φ_f), read by clog_capture
@@ -296,7 +244,7 @@ DragBudget drag_budget(drag::DragEffect& probe, const drag::GasSampler& gas, con
   DragBudget b;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double share = force[i].dot(gas.sample_at(p.position()[i]).velocity) * scale;
-    const bool touching = touches_a_wall(sim, p.position()[i], p.radius()[i]);
+    const bool touching = analysis::touches_a_wall(sim.walls(), sim.domain(), p.position()[i], p.radius()[i]);
     (p.flags()[i] & flag_deposited ? b.deposit : touching ? b.on_fiber : b.free) += share;
   }
   return b;
@@ -365,7 +313,6 @@ int main(int argc, char** argv) try {
   // steps stop at 1e-8 relative residual: ΔP then changes by < 1e-6 relative between solves.
   TimerTable gas_timers;
   const std::size_t t_steady = gas_timers.add("gas: clean pore steady state");
-  const std::size_t t_gas = gas_timers.add("gas step + deposition (Eqs. 1-3)");
   fluid::GasSolver gas(domain, {par.rho_f, par.mu}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {&gas_fiber},
                        {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
   // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
@@ -457,9 +404,9 @@ int main(int argc, char** argv) try {
                 std::max(1, int(std::lround(50 / substeps))));
   drag::DragEffect drag_probe(drag_effect.gas(), sampler, drag::make_drag_closure(drag_effect.closure().name()),
                               {.rotational = false});
-  coupling::TwoWayCoupling coupling(gas, sim, sampler, drag_effect,
-                                    {.kernel_half_width = par.kernel_in_rp * rp, .two_way = par.two_way,
-                                     .max_substeps = par.max_substeps});
+  coupling::CoupledSimulation runner(
+      gas, sim, sampler, drag_effect, {.kernel_half_width = par.kernel_in_rp * rp, .two_way = par.two_way},
+      {.fluid_step = par.fluid_step_tilde * par.time_unit(), .max_substeps = par.max_substeps});
   std::vector<std::byte> driver_state;  // the measurements' state at the checkpoint (below)
   if (!par.restart.empty()) {
     io::read_checkpoint(par.restart, sim, gas, driver_state);  // particles and gas as the run left them
@@ -467,7 +414,7 @@ int main(int argc, char** argv) try {
     fmt::print("  restarted from {} at t~ = {:.3f} with {} particles\n", par.restart, sim.time() / par.time_unit(),
                sim.particles().size());
   }
-  coupling.update_gas_fraction();
+  runner.coupling().update_gas_fraction();
 
   // Step 4: measurements and output. N* counts the particles through the gap between the fiber
   // and its image (the plane of the fiber axis); the pore is clogged at the last such passage
@@ -523,7 +470,8 @@ int main(int argc, char** argv) try {
   ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off : ProgressReporter::Mode::automatic);
   const double frame_interval = t_end / par.frames;
   double next_frame = sim.time();
-  std::size_t deposited = mark_deposit(sim, 0.01 * par.U0);
+  analysis::DepositFinder deposit;
+  std::size_t deposited = sim.neighbors() ? deposit.mark(sim.particles(), domain, *sim.neighbors(), sim.walls(), 0.01 * par.U0) : 0;
   std::uint64_t passed = constriction.update(sim.particles(), domain);
   double dp = gas.pressure_drop(0), last_dt_f = 0.0;
   std::vector<Vec3> probe_force;
@@ -542,28 +490,16 @@ int main(int argc, char** argv) try {
   // checkpoint and the command that resumes it.
   const StopRequest stop;
   auto last_checkpoint = std::chrono::steady_clock::now();
-  while (sim.time() < t_end - 0.5 * dt_p) {
-    if (sim.time() >= next_frame - 0.5 * dt_p) {
-      particle_frames.write(sim.particles(), sim.time());
-      gas_frames.write(gas, sim.time());
-      next_frame += frame_interval;
-    }
-    // Equal fluid steps, each a whole number of particle steps, that end on t_end: no short last
-    // step (a short step magnifies the inertia of the inlet's gas-flux changes, ∝ 1/Δt_f).
-    const double left = std::round((t_end - sim.time()) / dt_p) * dt_p;
-    const double limit = std::min(par.fluid_step_tilde > 0 ? par.fluid_step_tilde * par.time_unit() : gas.stable_time_step(),
-                                  par.max_substeps * dt_p);
-    const double steps_left = std::max(1.0, std::ceil(left / limit - 1e-9));
-    const double dt_f = std::max(dt_p, std::floor(left / steps_left / dt_p + 0.5) * dt_p);
-    const double particles_before = sim.timers().total_seconds();
-    const auto start = std::chrono::steady_clock::now();
-    const coupling::CoupledStepReport report = coupling.advance(dt_f);
-    // The coupled step's wall time less the particle sub-steps (itemised in the simulation's own
-    // table): the gas solve, the sampler refresh and the deposition.
-    gas_timers.record(t_gas, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
-                                 (sim.timers().total_seconds() - particles_before));
+  auto write_frames = [&] {
+    particle_frames.write(sim.particles(), sim.time());
+    gas_frames.write(gas, sim.time());
+    next_frame += frame_interval;
+  };
+  if (sim.time() >= next_frame - 0.5 * dt_p) write_frames();
+  // After every fluid step: the deposit, N*, snapshots, ΔP, the series row, progress, checkpoints.
+  auto observe = [&](const coupling::CoupledStepReport& report) {
     last_dt_f = report.fluid_time_step;
-    deposited = mark_deposit(sim, 0.01 * par.U0);
+    deposited = deposit.mark(sim.particles(), domain, *sim.neighbors(), sim.walls(), 0.01 * par.U0);
     passed = constriction.update(sim.particles(), domain);
     for (; next_snapshot < par.snapshots.size() && deposited >= std::size_t(par.snapshots[next_snapshot]); ++next_snapshot) {
       const std::string prefix = fmt::format("{}/snapshot_ndep_{}", par.output, par.snapshots[next_snapshot]);
@@ -584,20 +520,22 @@ int main(int argc, char** argv) try {
     monitor.record(sim.time(), dp, passed, deposited);
     record();
     progress.update(sim.time(), sim.step_count());
-    if (stop.requested()) {
-      write_checkpoint();
-      progress.finish(sim.time(), sim.step_count());
-      std::fprintf(stderr,
-                   "stopped by signal %d at t~ = %.4f: %s/series.csv and %s/final.ckpt are up to date; resume with\n"
-                   "  clog_clogging <the same options> --restart %s/final.ckpt\n",
-                   stop.signal_number(), sim.time() / par.time_unit(), par.output.c_str(), par.output.c_str(),
-                   par.output.c_str());
-      return stop.exit_status();
-    }
+    if (sim.time() >= next_frame - 0.5 * dt_p && sim.time() < t_end - 0.5 * dt_p) write_frames();
     if (std::chrono::steady_clock::now() - last_checkpoint > std::chrono::duration<double>(60 * par.checkpoint_minutes)) {
       write_checkpoint();
       last_checkpoint = std::chrono::steady_clock::now();
     }
+    return !stop.requested();
+  };
+  if (!runner.run_until(t_end, observe)) {
+    write_checkpoint();
+    progress.finish(sim.time(), sim.step_count());
+    std::fprintf(stderr,
+                 "stopped by signal %d at t~ = %.4f: %s/series.csv and %s/final.ckpt are up to date; resume with\n"
+                 "  clog_clogging <the same options> --restart %s/final.ckpt\n",
+                 stop.signal_number(), sim.time() / par.time_unit(), par.output.c_str(), par.output.c_str(),
+                 par.output.c_str());
+    return stop.exit_status();
   }
   progress.finish(sim.time(), sim.step_count());
   particle_frames.write(sim.particles(), sim.time());
@@ -651,11 +589,8 @@ int main(int argc, char** argv) try {
                m.free, m.colliding, m.resting, m.rested, m.woken_struck + m.woken_load + m.woken_check,
                m.woken_struck, m.woken_load, m.woken_check, m.missed_contacts);
   }
-  TimerTable table = sim.timers();  // the particle stages, then the gas
-  for (const auto& e : gas_timers.entries()) {
-    const std::size_t k = table.add(e.name);
-    for (std::uint64_t c = 0; c < e.calls; ++c) table.record(k, c == 0 ? e.seconds : 0.0);
-  }
+  TimerTable table = runner.timers();  // the particle stages, then the gas
+  table.merge(gas_timers);
   fmt::print("\nTiming:\n{}", table.format());
   return 0;
 } catch (const std::exception& e) {

@@ -8,6 +8,7 @@
 
 #include "clog/analysis/analytic_flow.hpp"
 #include "clog/analysis/capture_efficiency.hpp"
+#include "clog/analysis/deposit.hpp"
 #include "clog/analysis/dimensionless.hpp"
 #include "clog/analysis/electric_field.hpp"
 #include "clog/analysis/fit.hpp"

@@ -2,6 +2,7 @@ clog_add_module(analysis
   SOURCES
     analytic_flow.cpp
     capture_efficiency.cpp
+    deposit.cpp
     dimensionless.cpp
     electric_field.cpp
     fit.cpp

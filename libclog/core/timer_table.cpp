@@ -12,13 +12,13 @@ double TimerTable::total_seconds() const {
 
 std::string TimerTable::format() const {
   const double total = total_seconds();
-  std::string s = fmt::format("{:<28} {:>12} {:>12} {:>14} {:>7}\n", "stage", "calls", "wall [s]",
+  std::string s = fmt::format("{:<36} {:>12} {:>12} {:>14} {:>7}\n", "stage", "calls", "wall [s]",
                               "per call [s]", "share");
   for (const auto& e : entries_)
-    s += fmt::format("{:<28} {:>12} {:>12.4f} {:>14.3e} {:>6.1f}%\n", e.name, e.calls, e.seconds,
+    s += fmt::format("{:<36} {:>12} {:>12.4f} {:>14.3e} {:>6.1f}%\n", e.name, e.calls, e.seconds,
                      e.calls ? e.seconds / double(e.calls) : 0.0,
                      total > 0 ? 100.0 * e.seconds / total : 0.0);
-  s += fmt::format("{:<28} {:>12} {:>12.4f}\n", "total", "", total);
+  s += fmt::format("{:<36} {:>12} {:>12.4f}\n", "total", "", total);
   return s;
 }
 

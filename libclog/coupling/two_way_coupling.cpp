@@ -30,6 +30,8 @@ TwoWayCoupling::TwoWayCoupling(fluid::GasSolver& gas, Simulation& simulation, st
   solid_.assign(g.cell_count(), 0.0);
   phi_f_.assign(g.cell_count(), 1.0);
   phi_f_previous_.assign(g.cell_count(), 1.0);
+  timer_gas_ = timers_.add("gas step (Eqs. 1-2)");
+  timer_deposit_ = timers_.add("gas: deposition (Eq. 3, phi_f)");
 }
 
 std::size_t TwoWayCoupling::update_gas_fraction() {
@@ -103,8 +105,11 @@ CoupledStepReport TwoWayCoupling::advance(double dt_fluid) {
   CoupledStepReport report;
   report.fluid_time_step = dt_fluid;
   // 1. The gas with the gas fraction and drag reaction of the previous interval.
-  report.gas = gas_.step(dt_fluid);
-  sampler_->refresh();
+  {
+    ScopedTimer timer(timers_, timer_gas_);
+    report.gas = gas_.step(dt_fluid);
+    sampler_->refresh();
+  }
   // 2. The particles through Δt_f. Each particle's drag is averaged over the sub-steps it lived
   //    through and deposited once, at its mean position over them: the exchange stays exact
   //    (Σ I_fp V = Σ F), and the kernel is evaluated once per particle and fluid step instead of
@@ -149,6 +154,7 @@ CoupledStepReport TwoWayCoupling::advance(double dt_fluid) {
   report.particle_steps = n;
   // 3. Deposit: I_fp (Eq. 3) and φ_f for the next fluid step.
   if (settings_.two_way) {
+    ScopedTimer timer(timers_, timer_deposit_);
     mean_positions_.resize(sums_.size());
     mean_forces_.resize(sums_.size());
     for (std::size_t k = 0; k < sums_.size(); ++k) {
@@ -192,9 +198,13 @@ CoupledStepReport TwoWayCoupling::advance_with_particles_held(double dt_fluid) {
   require_positive("TwoWayCoupling::advance_with_particles_held", "dt_fluid", dt_fluid);
   CoupledStepReport report;
   report.fluid_time_step = dt_fluid;
-  report.gas = gas_.step(dt_fluid);
-  sampler_->refresh();
+  {
+    ScopedTimer timer(timers_, timer_gas_);
+    report.gas = gas_.step(dt_fluid);
+    sampler_->refresh();
+  }
   if (!settings_.two_way) return report;
+  ScopedTimer timer(timers_, timer_deposit_);
   // The drag of the particles as they stand: the effect evaluated directly, into a scratch sink
   // (the particles are held, so the force moves nothing), no Simulation step.
   const ParticleStore& p = sim_.particles();

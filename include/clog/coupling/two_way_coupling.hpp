@@ -67,6 +67,11 @@ class TwoWayCoupling {
   /// total (gas + particle) volume flux through the inlet stays U0 A and no gas is expelled.
   std::size_t update_gas_fraction();
 
+  /// Wall time of the gas's part of the coupled steps: the gas step with the sampler's refresh
+  /// (Eqs. 1–2), and the deposition of the drag reaction and the gas fraction (Eq. 3). The
+  /// particle sub-steps are timed in the Simulation's own table.
+  const TimerTable& timers() const { return timers_; }
+
  private:
   // B = ∂I_fp/∂v_f = Σ_p 3π μ_f d_p f_p K / V of the particles at `positions` into coefficient_.
   void deposit_implicit_coefficient(std::span<const Vec3> positions, std::span<const double> radii,
@@ -110,6 +115,8 @@ class TwoWayCoupling {
   std::unordered_map<std::uint64_t, std::size_t> slot_of_id_;
   std::vector<Vec3> mean_positions_, mean_forces_;
   std::vector<Vec3> held_force_;  // advance_with_particles_held(): the drag sink, discarded
+  TimerTable timers_;
+  std::size_t timer_gas_, timer_deposit_;
 };
 
 }  // namespace clog::coupling
