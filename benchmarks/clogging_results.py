@@ -75,8 +75,8 @@ def plot(out):
         if len(ks) > 1:
             ax_k.errorbar(i + 0.15, statistics.mean(ks), yerr=statistics.stdev(ks), fmt="ks", capsize=4)
     ax_k.set_xticks(range(len(configs)), configs, rotation=20, fontsize=8)
-    ax_k.set_ylabel(f"mean k/k0 over t~ {rows[0]['late_window']} (dots: seeds; square: mean ± s.d.)")
-    ax_k.set_title("what each scheme gives", fontsize=10)
+    ax_k.set_ylabel(f"mean k/k0, t~ = {rows[0]['late_window']}")
+    ax_k.set_title("what each scheme gives (dots: seeds; squares: mean ± s.d.)", fontsize=10)
     ax_k.grid(True, alpha=0.3)
     save(fig, note, 7, f"{out}/clogging.png")
 

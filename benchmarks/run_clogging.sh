@@ -12,13 +12,14 @@
 #   --t-end      window of each run in r_f/U0 (default 12)
 #   --seeds      inlet seeds (default "1 2 3")
 #   --threads    OMP_NUM_THREADS of each run (default 1)
-#   --config     a scheme: a name and the options of clog_clogging (repeatable; default the four
-#                below: the single-rate reference, and multi-rate stepping at three fluid steps)
+#   --config     a scheme: a name and the options of clog_clogging (repeatable; default the five
+#                below: the single-rate reference at the gas's Courant step, multi-rate stepping
+#                with the fixed collision step at three fluid steps, and the example's default)
 #
 # Resumable: a (config, seed) pair that already has its row in clogging.csv is skipped, so the
 # script can be stopped and rerun. Each run keeps its folder (clogging_runs/NAME_sSEED/, with its
 # log) for inspection. Writes clogging.csv (one row per run: wall time, per-stage seconds, counts,
-# the k/k0 means) and clogging.png. With the defaults about 15 minutes on one core.
+# the k/k0 means) and clogging.png. With the defaults about 17 minutes on one core.
 set -euo pipefail
 # shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "$0")/common.sh"
@@ -42,8 +43,11 @@ while (($#)); do
   esac
 done
 if ((${#configs[@]} == 0)); then
-  configs=("single-rate=--stepping single-rate" "multi-rate=" "multi-rate-dtf0.05=--fluid-step 0.05"
-           "multi-rate-dtf0.1=--fluid-step 0.1")
+  configs=("single-rate=--stepping single-rate --fluid-step 0"
+           "multi-rate=--fluid-step 0 --collision-step fixed"
+           "multi-rate-dtf0.05=--fluid-step 0.05 --collision-step fixed"
+           "multi-rate-dtf0.1=--fluid-step 0.1 --collision-step fixed"
+           "default=")
 fi
 mkdir -p "$out/clogging_runs"
 build_benchmarks "$build" clog_clogging

@@ -85,7 +85,8 @@ struct Parameters {
   int max_substeps = 10000;                   // cap on particle steps per fluid step
   std::string stepping = "multi-rate";        // multi-rate (per-particle rates) or single-rate (the reference)
   double particle_step_in_collision = 0.0;    // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
-  double fluid_step_tilde = 0.0;              // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit)
+  double fluid_step_tilde = 0.05;             // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit; README)
+  bool adaptive_collision_step = true;        // --collision-step adaptive (from the pairs' speeds) or fixed
   double rest_speed_in_U0 = 1e-3;             // multi-rate: a calm particle is slower than this × U0
   double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
   double clog_window_tilde = 10.0;            // clogged: nothing through the gap for this long (t~)
@@ -140,6 +141,12 @@ Parameters parse(int argc, char** argv) {
     else if (key == "--stepping") p.stepping = value();
     else if (key == "--particle-step") p.particle_step_in_collision = integer(value(), 1, 1e5);
     else if (key == "--fluid-step") p.fluid_step_tilde = number(value());
+    else if (key == "--collision-step") {
+      const std::string_view mode = value();
+      if (mode != "adaptive" && mode != "fixed")
+        throw Error(fmt::format("option --collision-step: '{}' is out of range (valid: adaptive or fixed)", mode));
+      p.adaptive_collision_step = mode == "adaptive";
+    }
     else if (key == "--rest-speed") p.rest_speed_in_U0 = number(value());
     else if (key == "--rest-force") p.rest_force_in_stokes = number(value());
     else if (key == "--clog-window") p.clog_window_tilde = number(value());
@@ -259,11 +266,12 @@ DragBudget drag_budget(drag::DragEffect& probe, const drag::GasSampler& gas, con
 std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
-                     "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, rest = {} U0 {} F_St",
+                     "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, adaptive = {}, "
+                     "rest = {} U0 {} F_St",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
                      p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
-                     p.rest_speed_in_U0, p.rest_force_in_stokes);
+                     p.adaptive_collision_step, p.rest_speed_in_U0, p.rest_force_in_stokes);
 }
 
 void claim_output_folder(const Parameters& p) {
@@ -383,7 +391,9 @@ int main(int argc, char** argv) try {
   SimulationParams stepping{.time_step = dt_p, .neighbor_skin = 0.5 * rp};
   if (multi_rate) {
     const double stokes_drag = 6 * units::pi * par.mu * rp * par.U0;
-    stepping.multi_rate = {.enabled = true, .collision_step = dt_c, .rest_speed = par.rest_speed_in_U0 * par.U0,
+    stepping.multi_rate = {.enabled = true, .collision_step = dt_c,
+                           .adaptive_collision_step = par.adaptive_collision_step,
+                           .rest_speed = par.rest_speed_in_U0 * par.U0,
                            .rest_force = par.rest_force_in_stokes * stokes_drag};
   }
   Simulation sim(domain, stepping);
@@ -582,10 +592,12 @@ int main(int argc, char** argv) try {
              particle_frames.frame_count(), gas_frames.collection_path().string(), series.path().string(), checkpoint);
   if (multi_rate) {
     const MultiRateStats& m = sim.multi_rate_stats();
-    fmt::print("  multi-rate stepping: {:.3g} colliding particle sub-steps ({:.3g} per particle step); at the end {} free, "
+    fmt::print("  multi-rate stepping: {:.3g} sub-steps ({:.3g} per particle step that had colliding particles), "
+               "{:.3g} colliding particle sub-steps; at the end {} free, "
                "{} colliding, {} at rest; came to rest {} times, woken {} times (struck {}, load {}, check {}); "
                "missed contacts {}\n",
-               double(m.collision_substeps), double(m.collision_substeps) / std::max(1.0, double(sim.step_count())),
+               double(m.substeps), double(m.substeps) / std::max(1.0, double(m.steps_with_collisions)),
+               double(m.collision_substeps),
                m.free, m.colliding, m.resting, m.rested, m.woken_struck + m.woken_load + m.woken_check,
                m.woken_struck, m.woken_load, m.woken_check, m.missed_contacts);
   }

@@ -35,27 +35,94 @@ ContactEffect::ContactEffect(const ContactParams& params) : params_(params) {
     throw_out_of_range("ContactEffect", "safety_factor", params.safety_factor, ">= 1");
 }
 
+namespace {
+
+// Collision time of one pair of bodies meeting at `speed`: the Hertz duration, the JKR
+// small-oscillation period and the time to cross the neck's range, whichever is shortest
+// (ContactEffect::collision_time).
+double pair_collision_time(const ContactConstants& c, double speed) {
+  // Hertz impact duration (Johnson 1985, Eq. 11.24, with F = (4/3) E* √R δ^{3/2}).
+  double t = 2.868 * std::pow(c.mass * c.mass / (c.radius * c.modulus * c.modulus * speed), 0.2);
+  if (c.pull_off_force > 0.0) {
+    // Stiffness of the JKR contact at equilibrium (â = 1): dF/dδ = 1.8 F_C / (6^{1/3} δ_C).
+    const double k = 1.8 * c.pull_off_force / (cbrt6 * c.critical_overlap);
+    t = std::min(t, 2.0 * pi * std::sqrt(c.mass / k));
+    // The neck's range δ_C must be resolved at the fastest speed: the force jumps by (8/9) F_C
+    // at touch and by (5/9) F_C at break, and the step that straddles a jump errs by about
+    // F·v·Δt in energy, against the work of separation ~0.46 F_C δ_C.
+    t = std::min(t, c.critical_overlap / speed);
+  }
+  return t;
+}
+
+}  // namespace
+
 double ContactEffect::collision_time(double radius, double density) const {
   const double mass = 4.0 / 3.0 * pi * radius * radius * radius * density;
   double t = infinite;
   for (bool wall : {false, true}) {
     const PairProperties p = wall ? combine(params_.particles, radius, mass, params_.walls, infinite, infinite)
                                   : combine(params_.particles, radius, mass, params_.particles, radius, mass);
-    const double v = params_.max_impact_speed;
-    // Hertz impact duration (Johnson 1985, Eq. 11.24, with F = (4/3) E* √R δ^{3/2}).
-    t = std::min(t, 2.868 * std::pow(p.mass * p.mass / (p.radius * p.elastic_modulus * p.elastic_modulus * v), 0.2));
-    const ContactConstants c = contact_constants(p, params_.laws);
-    if (c.pull_off_force > 0.0) {
-      // Stiffness of the JKR contact at equilibrium (â = 1): dF/dδ = 1.8 F_C / (6^{1/3} δ_C).
-      const double k = 1.8 * c.pull_off_force / (cbrt6 * c.critical_overlap);
-      t = std::min(t, 2.0 * pi * std::sqrt(p.mass / k));
-      // The neck's range δ_C must be resolved at the fastest speed: the force jumps by (8/9) F_C
-      // at touch and by (5/9) F_C at break, and the step that straddles a jump errs by about
-      // F·v·Δt in energy, against the work of separation ~0.46 F_C δ_C.
-      t = std::min(t, c.critical_overlap / v);
-    }
+    t = std::min(t, pair_collision_time(contact_constants(p, params_.laws), params_.max_impact_speed));
   }
   return t;
+}
+
+std::optional<double> ContactEffect::collision_step(const StepContext& context, const ParticleStore& particles) {
+  const CollisionSet* set = context.collision_set;
+  if (set == nullptr || set->members.empty() || context.neighbors == nullptr) return std::nullopt;
+  const NeighborList& list = *context.neighbors;
+  if (list.build_count() != list_build_ || particles.layout_version() != list_layout_) remap_history(particles, list);
+  refresh_member_pairs(*set, list, particles);
+  const auto x = particles.position();
+  const auto v = particles.velocity();
+  const auto w = particles.angular_velocity();
+  const auto r = particles.radius();
+  const auto m = particles.mass();
+  const auto neighbors = list.neighbors();
+  const Material& mat = params_.particles;
+  // The fastest surface speed of a pair that touches or may touch within the particle step, and
+  // the collision time at that speed; the speed is floored at 1e-3 of max_impact_speed.
+  const double floor_speed = 1e-3 * params_.max_impact_speed;
+  double t = infinite;
+  for (const auto& [i, k] : member_pairs_) {
+    const std::uint32_t j = neighbors[k];
+    const double gap = context.domain.displacement(x[i], x[j]).norm() - r[i] - r[j];
+    const double speed = (v[i] - v[j]).norm() + w[i].norm() * r[i] + w[j].norm() * r[j];
+    if (!active_[k] && gap > 2.0 * speed * context.dt + 0.02 * (r[i] + r[j])) continue;
+    if (!constants_ready_[k]) {
+      pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), params_.laws);
+      constants_ready_[k] = 1;
+    }
+    t = std::min(t, pair_collision_time(pair_constants_[k], std::max(speed, floor_speed)));
+  }
+  for (std::uint32_t i : set->members)
+    for (const auto& wall : context.walls) {
+      const WallProximity p = wall->proximity(x[i], context.domain);
+      const double speed = v[i].norm() + w[i].norm() * r[i];
+      if (p.distance - r[i] > 2.0 * speed * context.dt + 0.02 * r[i]) continue;
+      const ContactConstants c =
+          contact_constants(combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), params_.laws);
+      t = std::min(t, pair_collision_time(c, std::max(speed, floor_speed)));
+    }
+  if (!std::isfinite(t)) return std::nullopt;
+  return t / params_.safety_factor;
+}
+
+void ContactEffect::refresh_member_pairs(const CollisionSet& set, const NeighborList& list,
+                                         const ParticleStore& particles) {
+  if (set.version == member_version_ && list.build_count() == member_list_build_ &&
+      particles.layout_version() == member_layout_)
+    return;
+  const auto offsets = list.offsets();
+  const auto neighbors = list.neighbors();
+  member_pairs_.clear();
+  for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+      if (set.member[i] || set.member[neighbors[k]]) member_pairs_.push_back({std::uint32_t(i), k});
+  member_version_ = set.version;
+  member_list_build_ = list.build_count();
+  member_layout_ = particles.layout_version();
 }
 
 std::optional<double> ContactEffect::stable_time_step(const ParticleStore& particles) const {
@@ -150,16 +217,7 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
   if (set != nullptr) {
     // Multi-rate sub-step: only the pairs with a sub-stepped member, listed once per change of the
     // members or of the list; forces reach the members only (the others hold still).
-    if (set->version != member_version_ || list.build_count() != member_list_build_ ||
-        particles.layout_version() != member_layout_) {
-      member_pairs_.clear();
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-          if (set->member[i] || set->member[neighbors[k]]) member_pairs_.push_back({std::uint32_t(i), k});
-      member_version_ = set->version;
-      member_list_build_ = list.build_count();
-      member_layout_ = particles.layout_version();
-    }
+    refresh_member_pairs(*set, list, particles);
     std::size_t contacts = 0;
     ContactResult res;
     for (const auto& [i, k] : member_pairs_) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -198,7 +199,7 @@ void Simulation::evaluate_joined_contacts(double t, std::uint64_t step) {
 }
 
 void Simulation::step_multi_rate() {
-  const double dt = params_.time_step, dc = params_.multi_rate.collision_step;
+  const double dt = params_.time_step;
   if (step_ % 1000 == 0) check_time_step();
   if (!forces_current_) {
     update_neighbors();
@@ -220,6 +221,19 @@ void Simulation::step_multi_rate() {
   auto Fc = p.collision_force();
   auto Mc = p.collision_torque();
   const CollisionSet set{members_, member_, member_version_};
+  // The sub-step of this particle step: the fixed Δt_c, or what the colliding pairs' speeds need.
+  int substeps = substeps_;
+  if (params_.multi_rate.adaptive_collision_step && !members_.empty()) {
+    ScopedTimer timer(timers_, timer_classify_);
+    const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, time_, dt, step_, &set};
+    double needed = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < effects_.size(); ++e)
+      if (effects_[e].rate() == EffectRate::collision)
+        if (auto h = effects_[e].collision_step(context, p)) needed = std::min(needed, *h);
+    if (std::isfinite(needed))
+      substeps = static_cast<int>(std::clamp(std::ceil(dt / needed - 1e-9), 1.0, double(substeps_)));
+  }
+  const double dc = dt / substeps;
   {
     // Free particles: the first half-kick under the slow forces and the drift of a whole Δt_p.
     ScopedTimer timer(timers_, timer_integrate_);
@@ -231,7 +245,7 @@ void Simulation::step_multi_rate() {
     }
   }
   // Colliding particles: substeps_ velocity-Verlet steps of Δt_c under contact + held slow forces.
-  for (int s = 0; s < substeps_; ++s) {
+  for (int s = 0; s < substeps; ++s) {
     {
       ScopedTimer timer(timers_, timer_integrate_);
       for (std::uint32_t i : members_) {
@@ -247,7 +261,11 @@ void Simulation::step_multi_rate() {
       if (torque) w[i] += (0.5 * dc / I[i]) * (Mc[i] + M[i]);
     }
   }
-  stats_.collision_substeps += std::uint64_t(members_.size()) * std::uint64_t(substeps_);
+  stats_.collision_substeps += std::uint64_t(members_.size()) * std::uint64_t(substeps);
+  if (!members_.empty()) {
+    stats_.substeps += std::uint64_t(substeps);
+    ++stats_.steps_with_collisions;
+  }
   {
     const auto x = p.position();
     for (std::size_t i = 0; i < n; ++i)

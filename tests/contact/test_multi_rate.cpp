@@ -37,6 +37,7 @@ class RisingLoad final : public Effect {
 struct Scheme {
   bool multi_rate;
   bool resting;
+  bool adaptive = false;  // the sub-step from the pairs' speeds (MultiRateParams::adaptive_collision_step)
 };
 
 // Δt_c from the contact's own stable step; Δt_p = 200 Δt_c under multi-rate stepping.
@@ -45,8 +46,8 @@ SimulationParams params_for(const ContactEffect& probe, Scheme scheme, double re
   SimulationParams p{.time_step = dc, .neighbor_skin = 0.5 * rp, .sort_every_builds = 0};
   if (scheme.multi_rate) {
     p.time_step = 200 * dc;
-    p.multi_rate = {.enabled = true, .collision_step = dc, .resting = scheme.resting, .rest_speed = 1e-5,
-                    .rest_force = rest_force};
+    p.multi_rate = {.enabled = true, .collision_step = dc, .adaptive_collision_step = scheme.adaptive,
+                    .resting = scheme.resting, .rest_speed = 1e-5, .rest_force = rest_force};
   }
   return p;
 }
@@ -57,14 +58,19 @@ TEST_CASE("a binary impact rebounds under multi-rate stepping as under single-ra
   // The impact itself is integrated at Δt_c in both schemes, on the same grid of times, and free
   // flight under no force is exact at any step: the rebound speeds agree but for round-off (one
   // drift of Δt_p against 200 of Δt_c), which the stiff, adhesive contact amplifies to ~3e-9.
+  // With the adaptive sub-step the impact is resolved at its own speed (0.2 or 1 m/s) instead of
+  // max_impact_speed = 1 m/s: the JKR neck is crossed in 20 sub-steps either way, and the rebound
+  // differs from the reference by the first-order error of the force jumps at touch and break,
+  // below 1e-3 (benchmarks/restitution_accuracy.cpp: 1.3–1.6e-3 at 5 steps per crossing).
   for (double speed : {0.2, 1.0}) {
-    double rebound[2];
-    std::uint64_t missed = 0, substeps = 0;
-    for (bool mr : {false, true}) {
+    double rebound[3];
+    std::uint64_t missed = 0, substeps = 0, adaptive_substeps = 0;
+    for (int scheme = 0; scheme < 3; ++scheme) {
+      const bool mr = scheme > 0;
       const ContactParams cp{.particles = silica(1e-3), .walls = silica(1e-3), .laws = {}, .max_impact_speed = 1.0};
       const ContactEffect probe(cp);
       Simulation sim(Domain(Vec3(-20e-6, -10e-6, -10e-6), Vec3(20e-6, 10e-6, 10e-6), {false, false, false}),
-                     params_for(probe, {mr, false}, 0.0));
+                     params_for(probe, {mr, false, scheme == 2}, 0.0));
       sim.add_effect<ContactEffect>(cp);
       sim.add_particle({.position = Vec3(-3 * rp, 0, 0), .velocity = Vec3(0.5 * speed, 0, 0), .radius = rp,
                         .density = rho});
@@ -73,16 +79,19 @@ TEST_CASE("a binary impact rebounds under multi-rate stepping as under single-ra
       sim.run_until(4 * rp / speed + 2e-6);  // 2 r_p of approach, the contact, and a flight apart
       const auto v = sim.particles().velocity();
       const std::size_t a = sim.particles().id()[0] == 0 ? 0 : 1;
-      rebound[mr] = (v[1 - a] - v[a])[0];
-      missed = sim.multi_rate_stats().missed_contacts;
-      substeps = sim.multi_rate_stats().collision_substeps;
+      rebound[scheme] = (v[1 - a] - v[a])[0];
+      missed += sim.multi_rate_stats().missed_contacts;
+      (scheme == 2 ? adaptive_substeps : substeps) = sim.multi_rate_stats().substeps;
     }
     INFO("impact speed " << speed << " m/s: rebound " << rebound[0] << " (single-rate), " << rebound[1]
-                         << " (multi-rate)");
+                         << " (multi-rate), " << rebound[2] << " (adaptive sub-step); sub-steps " << substeps
+                         << " fixed, " << adaptive_substeps << " adaptive");
     REQUIRE(rebound[0] > 0.0);  // they separated
     CHECK(rebound[1] == Approx(rebound[0]).epsilon(1e-7));
+    CHECK(rebound[2] == Approx(rebound[0]).epsilon(1e-3));
     CHECK(missed == 0);
     CHECK(substeps > 0);
+    CHECK(adaptive_substeps < substeps);
   }
 }
 

@@ -37,6 +37,10 @@ class ContactEffect final : public Effect {
   bool needs_neighbors() const override { return true; }
   EffectRate rate() const override { return EffectRate::collision; }
   std::optional<double> stable_time_step(const ParticleStore& particles) const override;
+  /// Multi-rate: the collision time of the pairs (and wall contacts) of the collision set that
+  /// touch or may touch within the particle step, each at its own surface speed (relative
+  /// velocity plus spin, floored at 1e-3 max_impact_speed), over safety_factor.
+  std::optional<double> collision_step(const StepContext& context, const ParticleStore& particles) override;
   void add_forces(const StepContext& context, const ParticleStore& particles, ForceSink sink) override;
   void save_state(BinaryWriter& out) const override;
   void load_state(BinaryReader& in) override;
@@ -64,6 +68,7 @@ class ContactEffect final : public Effect {
     }
   };
   void remap_history(const ParticleStore& particles, const NeighborList& list);
+  void refresh_member_pairs(const CollisionSet& set, const NeighborList& list, const ParticleStore& particles);
 
   ContactParams params_;
   // History aligned with the neighbour list's pair slots; active_[k] says whether slot k touches.

@@ -83,6 +83,11 @@ class Effect {
   /// stepping it bounds the step of the effect's rate.
   virtual std::optional<double> stable_time_step(const ParticleStore&) const { return std::nullopt; }
 
+  /// Multi-rate stepping with an adaptive collision step: the largest sub-step that resolves this
+  /// collision-rate effect on context.collision_set at the particles' current speeds (context.dt
+  /// is the particle step). nullopt: no limit beyond MultiRateParams::collision_step.
+  virtual std::optional<double> collision_step(const StepContext&, const ParticleStore&) { return std::nullopt; }
+
   /// Called once when the effect is registered: validate against the scene, allocate.
   virtual void bind(const ParticleStore&, const Domain&) {}
   /// Adds this effect's force (and torque) on every particle into `sink`.

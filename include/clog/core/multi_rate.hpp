@@ -29,6 +29,10 @@
 ///    differs from the recorded load by more than rest_force (or its torque by rest_force · r); or
 ///    (c) the periodic check: every check_every particle steps, staggered by id, so that a load
 ///    that creeps below the tolerance is still followed (the cake's compression by the flow).
+///  - *Sub-step*: with adaptive_collision_step, each particle step takes n_c = ⌈Δt_p / Δt⌉ sub-steps
+///    (at most Δt_p / collision_step), Δt the shortest Effect::collision_step of the collision-rate
+///    effects on the colliding set: a settled cluster is sub-stepped at its oscillation period, an
+///    impact at its own speed rather than at the fastest the scene could produce.
 ///  - *Missed contact*: a free particle found overlapping something at the end of a step means the
 ///    reach was too short; it is counted in MultiRateStats::missed_contacts (tests assert none).
 
@@ -40,7 +44,12 @@ namespace clog {
 struct MultiRateParams {
   bool enabled = false;
   /// Δt_c, s: the collision sub-step; SimulationParams::time_step (Δt_p) must be a whole multiple.
+  /// With adaptive_collision_step it is the shortest sub-step ever taken.
   double collision_step = 0.0;
+  /// Choose the sub-step at each particle step from the colliding pairs' own speeds
+  /// (Effect::collision_step: the contact's collision time at each pair's surface speed), never
+  /// shorter than collision_step; false: always collision_step.
+  bool adaptive_collision_step = true;
   /// Reach of the about-to-touch test: how many steps' travel at the current speeds (>= 1).
   double approach_factor = 2.0;
   /// Absolute part of the reach, m (>= 0; 0 picks 0.02 × the smallest radius at the first step):
@@ -58,6 +67,8 @@ struct MultiRateParams {
 struct MultiRateStats {
   std::size_t free = 0, colliding = 0, resting = 0;  ///< in the last step
   std::uint64_t collision_substeps = 0;  ///< Σ over steps of (colliding particles × sub-steps)
+  std::uint64_t substeps = 0;            ///< Σ over steps of the sub-steps taken
+  std::uint64_t steps_with_collisions = 0;  ///< particle steps that had colliding particles
   std::uint64_t rested = 0;              ///< particles that came to rest
   std::uint64_t woken_struck = 0, woken_load = 0, woken_check = 0;
   std::uint64_t missed_contacts = 0;     ///< free particles found overlapping at the end of a step
