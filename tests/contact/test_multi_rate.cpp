@@ -181,3 +181,51 @@ TEST_CASE("a resting deposit under a rising load wakes and compacts as the resol
   CHECK(missed == 0);
   CHECK(colliding_share < 1.0);
 }
+
+TEST_CASE("a resting particle struck by another wakes, and the impact goes as in the resolved run") {
+  // A particle settles on a plane wall and comes to rest; a second one falls onto it at 0.2 m/s
+  // along the wall normal. The struck one must wake before the contact forms (its neighbour is
+  // within reach and moving), and the pair must end as in the single-rate run: the height of the
+  // top particle after the impact to 1e-3 of r_p (the impacts' own agreement is 1e-7; the resting
+  // particle's velocity, zeroed at rest, was below rest_speed = 1e-5 m/s).
+  double top[2];
+  std::uint64_t struck = 0, rested = 0;
+  for (bool mr : {false, true}) {
+    const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 0.4};
+    const ContactEffect probe(cp);
+    Simulation sim(Domain(Vec3(-10e-6, -10e-6, 0), Vec3(10e-6, 10e-6, 20e-6), {true, true, false}),
+                   params_for(probe, {mr, true}, 1e-11));
+    sim.add_wall(std::make_unique<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1)));
+    sim.add_effect<ContactEffect>(cp);
+    sim.add_particle({.position = Vec3(0, 0, rp), .radius = rp, .density = rho});
+    sim.run_until(2e-5);  // settles (and rests, under multi-rate stepping)
+    if (mr) rested = sim.multi_rate_stats().rested;
+    sim.add_particle({.position = Vec3(0, 0, 4 * rp), .velocity = Vec3(0, 0, -0.2), .radius = rp, .density = rho});
+    sim.run_until(4e-5);
+    double z = 0.0;
+    for (const Vec3& x : sim.particles().position()) z = std::max(z, x[2]);
+    top[mr] = z;
+    if (mr) struck = sim.multi_rate_stats().woken_struck;
+  }
+  INFO("top particle at " << top[0] / rp << " r_p (resolved), " << top[1] / rp << " r_p (multi-rate); rested "
+                          << rested << ", woken by a strike " << struck);
+  CHECK(rested > 0);
+  CHECK(struck > 0);
+  CHECK(std::abs(top[1] - top[0]) < 1e-3 * rp);
+}
+
+TEST_CASE("multi-rate settings are checked") {
+  const ContactParams cp{.particles = silica(1e-3), .walls = silica(1e-3), .laws = {}, .max_impact_speed = 1.0};
+  const ContactEffect probe(cp);
+  const Domain d(Vec3(-1e-5, -1e-5, -1e-5), Vec3(1e-5, 1e-5, 1e-5), {false, false, false});
+  SimulationParams p = params_for(probe, {true, true}, 1e-12);
+  SimulationParams fraction = p;
+  fraction.time_step = 2.5 * p.multi_rate.collision_step;
+  CHECK_THROWS_WITH(Simulation(d, fraction), Catch::Contains("time_step / collision_step"));
+  SimulationParams no_speed = p;
+  no_speed.multi_rate.rest_speed = 0.0;
+  CHECK_THROWS_WITH(Simulation(d, no_speed), Catch::Contains("rest_speed"));
+  SimulationParams reach = p;
+  reach.multi_rate.approach_factor = 0.5;
+  CHECK_THROWS_WITH(Simulation(d, reach), Catch::Contains("approach_factor"));
+}
