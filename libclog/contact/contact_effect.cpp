@@ -22,7 +22,8 @@ inline constexpr bool is_bitwise_v<contact::ContactState> = true;
 namespace clog::contact {
 
 namespace {
-constexpr std::size_t parallel_threshold = 4096;  // particles
+constexpr std::size_t parallel_threshold = 4096;       // particles
+constexpr std::size_t parallel_pair_threshold = 4096;  // list slots of a collision set
 constexpr double infinite = std::numeric_limits<double>::infinity();
 constexpr std::uint64_t max_walls = 64;
 }  // namespace
@@ -218,22 +219,51 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     // Multi-rate sub-step: only the pairs with a sub-stepped member, listed once per change of the
     // members or of the list; forces reach the members only (the others hold still).
     refresh_member_pairs(*set, list, particles);
-    std::size_t contacts = 0;
-    ContactResult res;
-    for (const auto& [i, k] : member_pairs_) {
-      const std::uint32_t j = neighbors[k];
-      if (!pair_force(i, j, k, res)) continue;
-      ++contacts;
-      if (set->member[i]) {
-        sink.force[i] += res.force;
-        sink.torque[i] += res.torque_i;
-      }
-      if (set->member[j]) {
-        sink.force[j] -= res.force;
-        sink.torque[j] += res.torque_j;
-      }
+    // Contiguous ranges of the pair list per thread, into per-thread buffers that only the
+    // members' entries of are touched (zeroed before, summed after).
+    const int nthreads = thread_count(member_pairs_.size(), parallel_pair_threshold);
+    if (nthreads > 1) {
+      thread_force_.resize(nthreads);
+      thread_torque_.resize(nthreads);
     }
-    pair_contacts_ = contacts;
+    thread_contacts_.assign(nthreads, 0);
+    parallel_region(nthreads, [&](int t, int) {
+      Vec3* force = sink.force.data();
+      Vec3* torque = sink.torque.data();
+      if (nthreads > 1) {
+        thread_force_[t].resize(n);
+        thread_torque_[t].resize(n);
+        force = thread_force_[t].data();
+        torque = thread_torque_[t].data();
+        for (std::uint32_t i : set->members) force[i] = torque[i] = Vec3::Zero();
+      }
+      std::size_t contacts = 0;
+      ContactResult res;
+      const std::size_t pairs = member_pairs_.size();
+      for (std::size_t q = pairs * t / nthreads, end = pairs * (t + 1) / nthreads; q < end; ++q) {
+        const auto [i, k] = member_pairs_[q];
+        const std::uint32_t j = neighbors[k];
+        if (!pair_force(i, j, k, res)) continue;
+        ++contacts;
+        if (set->member[i]) {
+          force[i] += res.force;
+          torque[i] += res.torque_i;
+        }
+        if (set->member[j]) {
+          force[j] -= res.force;
+          torque[j] += res.torque_j;
+        }
+      }
+      thread_contacts_[t] = contacts;
+    });
+    if (nthreads > 1)
+      for (std::uint32_t i : set->members)
+        for (int t = 0; t < nthreads; ++t) {
+          sink.force[i] += thread_force_[t][i];
+          sink.torque[i] += thread_torque_[t][i];
+        }
+    pair_contacts_ = 0;
+    for (std::size_t c : thread_contacts_) pair_contacts_ += c;
   } else {
     const int nthreads = thread_count(n, parallel_threshold);
     if (nthreads > 1) {

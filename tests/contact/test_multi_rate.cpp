@@ -229,3 +229,56 @@ TEST_CASE("multi-rate settings are checked") {
   reach.multi_rate.approach_factor = 0.5;
   CHECK_THROWS_WITH(Simulation(d, reach), Catch::Contains("approach_factor"));
 }
+
+TEST_CASE("the contact forces on a collision set are those of the full pair loop") {
+  // A dense lattice of 2197 touching particles with random velocities and spins: evaluated on a
+  // collision set (every third particle; > 4096 list slots, so the threaded path runs when
+  // OMP_NUM_THREADS > 1), each member must receive exactly the force and torque the full loop
+  // gives it (the same pairs, summed in another order: 1e-12 of the largest force).
+  const int m = 13;
+  const double spacing = 1.98 * rp;
+  const Domain d(Vec3::Zero(), Vec3::Constant(m * spacing), {true, true, true});
+  ParticleStore p;
+  p.enable(OptionalField::torque);
+  Rng rng(7);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < m; ++k)
+        p.add({.position = spacing * Vec3(i + 0.5, j + 0.5, k + 0.5),
+               .velocity = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 1e-2,
+               .angular_velocity = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 1e4,
+               .radius = rp, .density = rho});
+  NeighborList list(0.5 * rp);
+  list.build(p, d);
+  const std::vector<std::unique_ptr<Wall>> walls;
+  const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 1.0};
+  ContactEffect full_loop(cp), on_set(cp);
+  const std::size_t n = p.size();
+  std::vector<Vec3> f_full(n, Vec3::Zero()), t_full(n, Vec3::Zero()), f_set(n, Vec3::Zero()), t_set(n, Vec3::Zero());
+  const StepContext all{d, &list, walls, 0.0, 0.0, 0};
+  full_loop.add_forces(all, p, {f_full, t_full});
+  std::vector<std::uint32_t> members;
+  std::vector<std::uint8_t> member(n, 0);
+  for (std::size_t i = 0; i < n; i += 3) {
+    members.push_back(static_cast<std::uint32_t>(i));
+    member[i] = 1;
+  }
+  const CollisionSet set{members, member, 1};
+  const StepContext subset{d, &list, walls, 0.0, 0.0, 0, &set};
+  on_set.add_forces(subset, p, {f_set, t_set});
+  double largest = 0.0, force_error = 0.0, torque_error = 0.0, torque_scale = 0.0;
+  for (std::size_t i : members) {
+    largest = std::max(largest, f_full[i].norm());
+    torque_scale = std::max(torque_scale, t_full[i].norm());
+    force_error = std::max(force_error, (f_set[i] - f_full[i]).norm());
+    torque_error = std::max(torque_error, (t_set[i] - t_full[i]).norm());
+  }
+  INFO("largest force " << largest << " N, error " << force_error << "; largest torque " << torque_scale
+                        << " N m, error " << torque_error);
+  REQUIRE(largest > 0.0);
+  CHECK(force_error <= 1e-12 * largest);
+  CHECK(torque_error <= 1e-12 * torque_scale);
+  std::size_t touched = 0;  // non-members receive nothing
+  for (std::size_t i = 0; i < n; ++i) touched += !member[i] && f_set[i] != Vec3::Zero();
+  CHECK(touched == 0);
+}
