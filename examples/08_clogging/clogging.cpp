@@ -10,8 +10,8 @@
 //   2. the gas (Eqs. 1–3, clog::fluid + clog::coupling): the clean pore solved to steady state,
 //      then advanced with the particles' volume (φ_f) and drag reaction (I_fp) deposited on it;
 //      particles entering at the inlet bring their own volume (no gas source), and the drag's
-//      response to the gas velocity is implicit in the gas step, so the fluid step follows the
-//      gas's own advective limit rather than the particles' contact step;
+//      response to the gas velocity is implicit in the gas step, so the fluid step is set by
+//      accuracy (--fluid-step, 0.05 r_f/U0) rather than by the particles' contact step;
 //   3. the particles (Eq. 4): JKR contact with damping, sliding, twisting and rolling resistance
 //      (Eqs. 6–8, clog::contact), drag and drag torque from the interpolated gas (Eq. 5,
 //      Benyahia closure, clog::drag), Coulomb repulsion (Eqs. 9–10, clog::electrostatics) over
@@ -22,17 +22,21 @@
 //      before --clog-window without one), with the deposit identified as the slow particles
 //      connected to the fiber through contacts;
 //   5. ParaView output of particles (.vtp) and gas (.vti) as .pvd series, a CSV time series, a
-//      restart file holding particles and gas, progress, and the timing table of every stage.
+//      restart file holding particles and gas, progress, and the timing table of every stage;
+//   6. the schedule: coupling::CoupledSimulation runs the fluid steps, each sub-stepped by the
+//      particles at their own rates (clog/core/multi_rate.hpp), and this driver observes it.
 //
 // Builds on: 01 (scene composition), 02 (contact), 03 (field methods), 04 (drag), 07 (gas).
 // Expected output and what is reduced relative to the paper: README.md beside this file.
 //
-// Run: build/bin/clog_clogging [--t-end 12] [--kappa-q 0.079] [--surface-energy 0.012]
+// Run: build/bin/clog_clogging [--t-end 120] [--kappa-q 0.079] [--surface-energy 0.012]
 //        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200]
 //        [--coulomb-method auto] [--coulomb-images open] [--max-substeps 10000] [--clog-window 10]
 //        [--frames 24] [--seed 1] [--output out/08_clogging] [--restart FILE] [--quiet]
 //        [--particle-radius 1] [--adhesion-parameter AD] [--snapshots N,N,...] [--kernel-width 3]
 //        [--one-way] [--explain-permeability] [--checkpoint-every 10] [--overwrite]
+//        [--stepping multi-rate] [--fluid-step 0.05] [--particle-step N] [--collision-step adaptive]
+//        [--rest-speed 1e-3] [--rest-force 0.05]
 // =================================================================================================
 
 #include <algorithm>
@@ -91,7 +95,7 @@ struct Parameters {
   double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
   double clog_window_tilde = 10.0;            // clogged: nothing through the gap for this long (t~)
   std::vector<int> snapshots;                 // N_dep at which to save the deposit and the gas (Figs. 6, 9)
-  double t_end_tilde = 12.0;                  // in r_f / U0
+  double t_end_tilde = 120.0;                 // in r_f / U0: the window of the paper's Fig. 2
   int frames = 24;
   std::uint64_t seed = 1;
   std::string output = "out/08_clogging";
