@@ -19,7 +19,8 @@
 # Resumable: a (config, seed) pair that already has its row in clogging.csv is skipped, so the
 # script can be stopped and rerun. Each run keeps its folder (clogging_runs/NAME_sSEED/, with its
 # log) for inspection. Writes clogging.csv (one row per run: wall time, per-stage seconds, counts,
-# the k/k0 means) and clogging.png. With the defaults about 17 minutes on one core.
+# the k/k0 means), clogging.png, and clogging_window.{png,csv} (k/k0, N_dep and N* against t~ of
+# every kept run; plot_clogging_window.py). With the defaults about 17 minutes on one core.
 set -euo pipefail
 # shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "$0")/common.sh"
@@ -79,3 +80,4 @@ for config in "${configs[@]}"; do
   done
 done
 plot_with_python "$bench_dir/clogging_results.py" plot --out "$out"
+plot_with_python "$bench_dir/plot_clogging_window.py" --runs "$out/clogging_runs" --out "$out"
