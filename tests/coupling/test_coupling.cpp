@@ -279,3 +279,45 @@ TEST_CASE("Coupled steps longer than the gas's drag relaxation time stay stable 
   INFO("explicit: dP A = " << force_explicit << " N, summed drag " << drag_explicit << " N");
   CHECK_FALSE(force_explicit == Approx(drag_explicit).epsilon(2e-3));  // the explicit exchange diverges here
 }
+
+TEST_CASE("The coupled runner ends on t_end in equal fluid steps of whole particle steps, and stops when asked",
+          "[coupling][runner]") {
+  // Δt_f = 3.3 μs asked, t_end = 20 μs, Δt_p = 0.2 μs: ⌈20/3.3⌉ = 7 equal steps of 100/7 ≈ 14.3
+  // particle steps, rounded to whole ones (14 or 15 × 0.2 μs), the last one ending on t_end.
+  Domain domain({0, 0, 0}, {32 * kRp, 12 * kRp, 12 * kRp}, {false, true, true});
+  fluid::GasSolver gas(domain, {}, fluid::FlowBoundaries::inlet_outlet_x(0.1), {}, {.spacing = kRp});
+  Simulation sim(domain, {.time_step = 2e-7, .neighbor_skin = 0.5 * kRp});
+  sim.add_particle({.position = Vec3(8 * kRp, 6 * kRp, 6 * kRp), .radius = kRp, .density = 2500});
+  auto sampler = std::make_shared<GridGasSampler>(gas);
+  drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+  auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("stokes"));
+  CoupledSimulation runner(gas, sim, sampler, drag_effect, {.kernel_half_width = 4 * kRp}, {.fluid_step = 3.3e-6});
+  runner.coupling().update_gas_fraction();
+  std::vector<double> steps;
+  const bool reached = runner.run_until(20e-6, [&](const CoupledStepReport& r) {
+    steps.push_back(r.fluid_time_step);
+    CHECK(r.particle_steps == std::lround(r.fluid_time_step / sim.time_step()));
+    return true;
+  });
+  CHECK(reached);
+  CHECK(sim.time() == Approx(20e-6).epsilon(1e-12));
+  CHECK(steps.size() == 7);
+  for (double dt : steps) {
+    CHECK(dt >= 14 * 2e-7 * (1 - 1e-9));
+    CHECK(dt <= 15 * 2e-7 * (1 + 1e-9));
+    CHECK(dt <= 3.3e-6);
+  }
+  // An observer that says stop ends the run after that step.
+  int calls = 0;
+  CHECK_FALSE(runner.run_until(40e-6, [&](const CoupledStepReport&) { return ++calls < 2; }));
+  CHECK(calls == 2);
+  CHECK(sim.time() < 40e-6);
+  // The timing table holds the particle stages and the gas's.
+  bool gas_row = false;
+  const TimerTable table = runner.timers();
+  for (const auto& e : table.entries()) gas_row = gas_row || e.name.starts_with("gas step");
+  CHECK(gas_row);
+  CHECK_THROWS_WITH(CoupledSimulation(gas, sim, sampler, drag_effect, {.kernel_half_width = 4 * kRp},
+                                      {.fluid_step = -1.0}),
+                    Catch::Contains("fluid_step"));
+}

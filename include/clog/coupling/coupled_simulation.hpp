@@ -16,7 +16,7 @@ namespace clog::coupling {
 struct FluidSchedule {
   /// Δt_f, s; 0: the gas's own stable step (GasSolver::stable_time_step, Courant 1/2), re-read
   /// before every step. At Re ≪ 1 the gas is quasi-steady and the step is set by accuracy
-  /// instead (docs/reproduction.md, "fluid step").
+  /// instead (docs/reproduction.md, "Stepping").
   double fluid_step = 0.0;
   int max_substeps = 10000;  ///< at most this many particle steps per fluid step (>= 1)
 };
