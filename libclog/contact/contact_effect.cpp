@@ -214,14 +214,11 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     return true;
   };
 
-  const CollisionSet* set = context.collision_set;
-  if (set != nullptr) {
-    // Multi-rate sub-step: only the pairs with a sub-stepped member, listed once per change of the
-    // members or of the list; forces reach the members only (the others hold still).
-    refresh_member_pairs(*set, list, particles);
-    // Contiguous ranges of the pair list per thread, into per-thread buffers that only the
-    // members' entries of are touched (zeroed before, summed after).
-    const int nthreads = thread_count(member_pairs_.size(), parallel_pair_threshold);
+  // Runs body(t, nthreads, force, torque) → contacts on nthreads threads: with one, straight into
+  // the sink; otherwise each into its own buffers, which are then added into the sink. Only the
+  // entries of `targets` are zeroed and added (all particles when `every` is set): Newton's third
+  // law holds pair by pair, and a collision set's sum costs its members only.
+  auto accumulate = [&](int nthreads, bool every, std::span<const std::uint32_t> targets, auto&& body) {
     if (nthreads > 1) {
       thread_force_.resize(nthreads);
       thread_torque_.resize(nthreads);
@@ -231,61 +228,68 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
       Vec3* force = sink.force.data();
       Vec3* torque = sink.torque.data();
       if (nthreads > 1) {
-        thread_force_[t].resize(n);
-        thread_torque_[t].resize(n);
-        force = thread_force_[t].data();
-        torque = thread_torque_[t].data();
-        for (std::uint32_t i : set->members) force[i] = torque[i] = Vec3::Zero();
-      }
-      std::size_t contacts = 0;
-      ContactResult res;
-      const std::size_t pairs = member_pairs_.size();
-      for (std::size_t q = pairs * t / nthreads, end = pairs * (t + 1) / nthreads; q < end; ++q) {
-        const auto [i, k] = member_pairs_[q];
-        const std::uint32_t j = neighbors[k];
-        if (!pair_force(i, j, k, res)) continue;
-        ++contacts;
-        if (set->member[i]) {
-          force[i] += res.force;
-          torque[i] += res.torque_i;
+        std::vector<Vec3>&tf = thread_force_[t], &tt = thread_torque_[t];
+        if (every) {
+          tf.assign(n, Vec3::Zero());
+          tt.assign(n, Vec3::Zero());
+        } else {
+          tf.resize(n);
+          tt.resize(n);
+          for (std::uint32_t i : targets) tf[i] = tt[i] = Vec3::Zero();
         }
-        if (set->member[j]) {
-          force[j] -= res.force;
-          torque[j] += res.torque_j;
-        }
+        force = tf.data();
+        torque = tt.data();
       }
-      thread_contacts_[t] = contacts;
+      thread_contacts_[t] = body(t, nthreads, force, torque);
     });
-    if (nthreads > 1)
-      for (std::uint32_t i : set->members)
+    if (nthreads > 1) {
+      auto add = [&](std::size_t i) {
         for (int t = 0; t < nthreads; ++t) {
           sink.force[i] += thread_force_[t][i];
           sink.torque[i] += thread_torque_[t][i];
         }
+      };
+      if (every) parallel_for(n, 0, add);
+      else for (std::uint32_t i : targets) add(i);
+    }
     pair_contacts_ = 0;
     for (std::size_t c : thread_contacts_) pair_contacts_ += c;
-  } else {
-    const int nthreads = thread_count(n, parallel_threshold);
-    if (nthreads > 1) {
-      thread_force_.resize(nthreads);
-      thread_torque_.resize(nthreads);
-    }
-    thread_contacts_.assign(nthreads, 0);
+  };
 
-    parallel_region(nthreads, [&](int t, int) {
-      // With one thread, write straight into the sink; otherwise into this thread's buffers.
-      Vec3* force = sink.force.data();
-      Vec3* torque = sink.torque.data();
-      if (nthreads > 1) {
-        thread_force_[t].assign(n, Vec3::Zero());
-        thread_torque_[t].assign(n, Vec3::Zero());
-        force = thread_force_[t].data();
-        torque = thread_torque_[t].data();
-      }
+  const CollisionSet* set = context.collision_set;
+  if (set != nullptr) {
+    // Multi-rate sub-step: only the pairs with a sub-stepped member, listed once per change of the
+    // members or of the list, in contiguous ranges per thread; forces reach the members only (the
+    // others hold still).
+    refresh_member_pairs(*set, list, particles);
+    const std::size_t pairs = member_pairs_.size();
+    accumulate(thread_count(pairs, parallel_pair_threshold), false, set->members,
+               [&](int t, int nthreads, Vec3* force, Vec3* torque) {
+                 std::size_t contacts = 0;
+                 ContactResult res;
+                 for (std::size_t q = pairs * t / nthreads, end = pairs * (t + 1) / nthreads; q < end; ++q) {
+                   const auto [i, k] = member_pairs_[q];
+                   const std::uint32_t j = neighbors[k];
+                   if (!pair_force(i, j, k, res)) continue;
+                   ++contacts;
+                   if (set->member[i]) {
+                     force[i] += res.force;
+                     torque[i] += res.torque_i;
+                   }
+                   if (set->member[j]) {
+                     force[j] -= res.force;
+                     torque[j] += res.torque_j;
+                   }
+                 }
+                 return contacts;
+               });
+  } else {
+    // Every pair, in contiguous chunks of i per thread: the force arrays of neighbouring threads
+    // overlap little.
+    accumulate(thread_count(n, parallel_threshold), true, {}, [&](int t, int nthreads, Vec3* force, Vec3* torque) {
       std::size_t contacts = 0;
       ContactResult res;
-      // Contiguous chunks: the force arrays of neighbouring threads overlap little.
-      for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i) {
+      for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i)
         for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
           const std::uint32_t j = neighbors[k];
           if (!pair_force(i, j, k, res)) continue;
@@ -295,18 +299,8 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
           torque[i] += res.torque_i;
           torque[j] += res.torque_j;
         }
-      }
-      thread_contacts_[t] = contacts;
+      return contacts;
     });
-    if (nthreads > 1)
-      parallel_for(n, 0, [&](std::size_t i) {
-        for (int t = 0; t < nthreads; ++t) {
-          sink.force[i] += thread_force_[t][i];
-          sink.torque[i] += thread_torque_[t][i];
-        }
-      });
-    pair_contacts_ = 0;
-    for (std::size_t c : thread_contacts_) pair_contacts_ += c;
   }
 
   // Particle–wall contacts (serial: few particles touch a wall at once).

@@ -198,6 +198,38 @@ void Simulation::evaluate_joined_contacts(double t, std::uint64_t step) {
   compute_fast_forces({joined_, joined_flag_, member_version_ + 1}, t, step, 0.0);
 }
 
+void Simulation::kick_free(double h) {
+  const auto flags = particles_.flags();
+  auto v = particles_.velocity();
+  auto w = particles_.angular_velocity();
+  const auto m = particles_.mass();
+  const auto I = particles_.inertia();
+  const auto F = particles_.force();
+  const auto M = particles_.torque();
+  const bool torque = particles_.has(OptionalField::torque);
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (flags[i] & (flag_at_rest | flag_collision_step)) continue;
+    v[i] += (h / m[i]) * F[i];
+    if (torque) w[i] += (h / I[i]) * M[i];
+  }
+}
+
+void Simulation::kick_colliding(double h) {
+  auto v = particles_.velocity();
+  auto w = particles_.angular_velocity();
+  const auto m = particles_.mass();
+  const auto I = particles_.inertia();
+  const auto F = particles_.force();
+  const auto M = particles_.torque();
+  const auto Fc = particles_.collision_force();
+  const auto Mc = particles_.collision_torque();
+  const bool torque = particles_.has(OptionalField::torque);
+  for (std::uint32_t i : members_) {
+    v[i] += (h / m[i]) * (Fc[i] + F[i]);
+    if (torque) w[i] += (h / I[i]) * (Mc[i] + M[i]);
+  }
+}
+
 void Simulation::step_multi_rate() {
   const double dt = params_.time_step;
   if (step_ % 1000 == 0) check_time_step();
@@ -208,18 +240,6 @@ void Simulation::step_multi_rate() {
     evaluate_joined_contacts(time_, step_);
     forces_current_ = true;
   }
-  auto& p = particles_;
-  const std::size_t n = p.size();
-  const bool torque = p.has(OptionalField::torque);
-  auto flags = p.flags();
-  auto v = p.velocity();
-  auto w = p.angular_velocity();
-  const auto m = p.mass();
-  const auto I = p.inertia();
-  const auto F = p.force();
-  const auto M = p.torque();
-  auto Fc = p.collision_force();
-  auto Mc = p.collision_torque();
   const CollisionSet set{members_, member_, member_version_};
   // The sub-step of this particle step: the fixed Δt_c, or what the colliding pairs' speeds need.
   int substeps = substeps_;
@@ -229,7 +249,7 @@ void Simulation::step_multi_rate() {
     double needed = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < effects_.size(); ++e)
       if (effects_[e].rate() == EffectRate::collision)
-        if (auto h = effects_[e].collision_step(context, p)) needed = std::min(needed, *h);
+        if (auto h = effects_[e].collision_step(context, particles_)) needed = std::min(needed, *h);
     if (std::isfinite(needed))
       substeps = static_cast<int>(std::clamp(std::ceil(dt / needed - 1e-9), 1.0, double(substeps_)));
   }
@@ -237,42 +257,28 @@ void Simulation::step_multi_rate() {
   {
     // Free particles: the first half-kick under the slow forces and the drift of a whole Δt_p.
     ScopedTimer timer(timers_, timer_integrate_);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (flags[i] & (flag_at_rest | flag_collision_step)) continue;
-      v[i] += (0.5 * dt / m[i]) * F[i];
-      if (torque) w[i] += (0.5 * dt / I[i]) * M[i];
-      drift_one(p, domain_, i, dt);
-    }
+    kick_free(0.5 * dt);
+    const auto flags = particles_.flags();
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (!(flags[i] & (flag_at_rest | flag_collision_step))) drift_one(particles_, domain_, i, dt);
   }
-  // Colliding particles: substeps_ velocity-Verlet steps of Δt_c under contact + held slow forces.
+  // Colliding particles: velocity-Verlet sub-steps of Δt_c under contact + held slow forces.
   for (int s = 0; s < substeps; ++s) {
     {
       ScopedTimer timer(timers_, timer_integrate_);
-      for (std::uint32_t i : members_) {
-        v[i] += (0.5 * dc / m[i]) * (Fc[i] + F[i]);
-        if (torque) w[i] += (0.5 * dc / I[i]) * (Mc[i] + M[i]);
-        drift_one(p, domain_, i, dc);
-      }
+      kick_colliding(0.5 * dc);
+      for (std::uint32_t i : members_) drift_one(particles_, domain_, i, dc);
     }
     compute_fast_forces(set, time_ + (s + 1) * dc, step_ + 1, dc);
     ScopedTimer timer(timers_, timer_integrate_);
-    for (std::uint32_t i : members_) {
-      v[i] += (0.5 * dc / m[i]) * (Fc[i] + F[i]);
-      if (torque) w[i] += (0.5 * dc / I[i]) * (Mc[i] + M[i]);
-    }
+    kick_colliding(0.5 * dc);
   }
   stats_.collision_substeps += std::uint64_t(members_.size()) * std::uint64_t(substeps);
   if (!members_.empty()) {
     stats_.substeps += std::uint64_t(substeps);
     ++stats_.steps_with_collisions;
   }
-  {
-    const auto x = p.position();
-    for (std::size_t i = 0; i < n; ++i)
-      if (!x[i].allFinite() || !v[i].allFinite())
-        throw Error(fmt::format("integrate: non-finite state of particle {} (id {}) at step {} ({})", i, p.id()[i],
-                                step_ + 1, (flags[i] & flag_collision_step) ? "colliding" : "free"));
-  }
+  require_finite_state();
   rest_calm_particles();
   {
     std::optional<ScopedTimer> timer;
@@ -285,18 +291,7 @@ void Simulation::step_multi_rate() {
   {
     // Free particles (and the newly injected): the second half-kick under the new slow forces.
     ScopedTimer timer(timers_, timer_integrate_);
-    auto fl = p.flags();
-    auto vv = p.velocity();
-    auto ww = p.angular_velocity();
-    const auto mm = p.mass();
-    const auto II = p.inertia();
-    const auto FF = p.force();
-    const auto MM = p.torque();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (fl[i] & (flag_at_rest | flag_collision_step)) continue;
-      vv[i] += (0.5 * dt / mm[i]) * FF[i];
-      if (torque) ww[i] += (0.5 * dt / II[i]) * MM[i];
-    }
+    kick_free(0.5 * dt);
   }
   time_ += dt;
   ++step_;

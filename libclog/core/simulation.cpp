@@ -122,6 +122,17 @@ void Simulation::check_time_step() {
   }
 }
 
+void Simulation::require_finite_state() const {
+  const auto x = particles_.position();
+  const auto v = particles_.velocity();
+  const auto flags = particles_.flags();
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!x[i].allFinite() || !v[i].allFinite())
+      throw Error(fmt::format("integrate: non-finite state of particle {} (id {}) at step {}{}", i, particles_.id()[i],
+                              step_ + 1,
+                              !multi_rate() ? "" : (flags[i] & flag_collision_step) ? " (colliding)" : " (free)"));
+}
+
 void Simulation::step() {
   if (multi_rate()) return step_multi_rate();
   const double dt = params_.time_step;
@@ -134,11 +145,7 @@ void Simulation::step() {
     ScopedTimer timer(timers_, timer_integrate_);
     kick(particles_, 0.5 * dt);
     drift(particles_, domain_, dt);
-    const auto x = particles_.position();
-    for (std::size_t i = 0; i < x.size(); ++i)
-      if (!x[i].allFinite() || !particles_.velocity()[i].allFinite())
-        throw Error(fmt::format("integrate: non-finite state of particle {} (id {}) at step {}", i,
-                                particles_.id()[i], step_ + 1));
+    require_finite_state();
   }
   {
     std::optional<ScopedTimer> timer;

@@ -107,7 +107,13 @@ class Simulation {
   void update_neighbors();
   void check_time_step();
   void compute_forces(double t, std::uint64_t step);
+  // clog::Error naming the first particle whose position or velocity is not finite.
+  void require_finite_state() const;
   void step_multi_rate();
+  // Multi-rate half-kicks: the free particles under the slow forces; the colliding ones under
+  // their contact forces plus the held slow forces.
+  void kick_free(double h);
+  void kick_colliding(double h);
   // Multi-rate: the slow forces of every particle into force()/torque(); the contact forces of the
   // members of `set` into collision_force()/collision_torque() (dt = 0: evaluated without
   // advancing the contact history).
