@@ -2,7 +2,9 @@ clog_add_module(io
   SOURCES
     atomic_file.cpp
     checkpoint.cpp
+    command_line.cpp
     csv_series.cpp
+    csv_table.cpp
     pvd_collection.cpp
     vtk_grid.cpp
     vtk_particles.cpp
