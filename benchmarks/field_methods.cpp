@@ -23,7 +23,7 @@
 /// accuracy 1e-2 ... 1e-10, and fmm_order at orders 2 ... 32 (the knob set directly, near field in full precision), 1 thread.
 /// Accuracy, periodic: N = 2000 charges of one sign (q uniform in [0.5, 1.5] fC) at uniform random
 /// positions in the periodic box 4 × 2 × 3 m (elongated; the net charge is neutralised by the
-/// uniform background). Reference: Ewald at accuracy 1e-13. Ewald and PME at 1e-2 ... 1e-10.
+/// uniform background). Reference: Ewald at accuracy 1e-12 (min_accuracy). Ewald and PME at 1e-2 ... 1e-10.
 /// Accuracy, periodic yz: N = 2000 charges of one sign in the paper's box 300 × 30 × 40 um (open
 /// x), reference SlabEwald with classic Ewald at 1e-12; slab_ewald and slab_pme at 1e-2 ... 1e-10.
 /// achieved_error = ||E - E_ref||_2 / ||E_ref||_2 over all charges, seconds as above, 1 thread.
@@ -62,7 +62,7 @@ namespace es = clog::electrostatics;
 
 constexpr double permittivity = 8.854e-12;  // F/m (vacuum; the value does not matter here)
 constexpr double pme_scaling_accuracy = 1e-6;
-constexpr double reference_accuracy = 1e-13;
+constexpr double reference_accuracy = clog::electrostatics::min_accuracy;  // 1e-12, the finest request any method takes
 constexpr int accuracy_n = 2000;
 constexpr double direct_sizes[] = {1e3, 3e3, 1e4, 3e4, 1e5};
 constexpr double fmm_sizes[] = {1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6};

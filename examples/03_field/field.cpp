@@ -10,10 +10,12 @@
 //
 //   build/bin/clog_field --method direct|ewald|fmm|pme|auto --input particles.csv
 //        --output field.csv [--accuracy 1e-6] [--box LX LY LZ] [--periodic none|yz|xyz]
-//        [--permittivity 8.854e-12] [--check]
+//        [--permittivity 8.854e-12] [--check] [--allow-long]      (--help lists them all)
 //
 // Input CSV: header x,y,z,q (SI) and optionally a column r (radii: overlap treatment of the
-// direct sum). Output CSV: header Ex,Ey,Ez,phi, one row per input particle in input order.
+// direct sum), read by io::CsvTable (other columns, non-finite cells and negative radii are
+// refused with the file, line and column). A direct sum or classic Ewald estimated to take more
+// than a minute is refused unless --allow-long is given. Output CSV: header Ex,Ey,Ez,phi, one row per input particle in input order.
 // Methods: direct and fmm (open boundaries, --periodic none); ewald and pme (--periodic xyz, the
 // box [0, LX]×[0, LY]×[0, LZ] periodic; or --periodic yz, the paper's scene: periodic in y and z
 // with periods LY, LZ, open in x, the charges within LX of the smallest x). auto picks the direct
@@ -47,71 +49,56 @@ namespace {
 
 struct Options {
   std::string method = "auto", input, output, periodic = "none";
-  double accuracy = 1e-6, permittivity = 8.854e-12;
+  double accuracy = 1e-6, permittivity = units::vacuum_permittivity;
   Vec3 box = Vec3::Zero();
-  bool check = false;
+  bool check = false, allow_long = false;
 };
 
-Options parse(int argc, char** argv) {
+Options parse(int argc, char** argv, bool& help) {
   Options o;
-  for (int a = 1; a < argc; ++a) {
-    const std::string key = argv[a];
-    auto value = [&]() -> std::string {
-      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
-      return argv[++a];
-    };
-    if (key == "--method") o.method = value();
-    else if (key == "--input") o.input = value();
-    else if (key == "--output") o.output = value();
-    else if (key == "--accuracy") o.accuracy = std::stod(value());
-    else if (key == "--permittivity") o.permittivity = std::stod(value());
-    else if (key == "--periodic") o.periodic = value();
-    else if (key == "--box") for (int k = 0; k < 3; ++k) o.box[k] = std::stod(value());
-    else if (key == "--check") o.check = true;
-    else throw Error(fmt::format("unknown option '{}' (see the header of field.cpp)", key));
-  }
-  if (o.input.empty() || o.output.empty()) throw Error("--input and --output are required");
-  if (o.periodic != "none" && o.periodic != "yz" && o.periodic != "xyz")
-    throw Error(fmt::format("--periodic {} is not one of none, yz, xyz", o.periodic));
+  io::CommandLine cli("clog_field", "The Coulomb field and potential at every charge of a CSV file (x,y,z,q[,r], SI).");
+  cli.add("--input", o.input, "CSV file of charges: columns x,y,z,q and optionally r (m, m, m, C, m)").metavar("FILE").required();
+  cli.add("--output", o.output, "CSV file written: Ex,Ey,Ez,phi per charge, in input order").metavar("FILE").required();
+  cli.add("--method", o.method, "how the field is computed").choices({"auto", "direct", "fmm", "ewald", "pme"});
+  cli.add("--accuracy", o.accuracy, "requested relative field error of fmm, ewald and pme").range(min_accuracy, max_accuracy);
+  cli.add("--periodic", o.periodic, "periodic axes: none (open), yz (the paper's slab) or xyz").choices({"none", "yz", "xyz"});
+  cli.add("--box", o.box, "box lengths LX LY LZ (m); needed with --periodic").above(0.0).metavar("LX LY LZ");
+  cli.add("--permittivity", o.permittivity, "permittivity of the gas (F/m)").above(0.0);
+  cli.flag("--check", o.check, "compare with the exact direct sum on a sample of up to 1000 charges (open boundaries)");
+  cli.flag("--allow-long", o.allow_long, "run even when the estimated time exceeds a minute");
+  help = !cli.parse(argc, argv);
+  if (!help && o.periodic != "none" && !cli.given("--box"))
+    throw Error(fmt::format("clog_field: option --periodic {} needs --box LX LY LZ (the periods)", o.periodic));
   return o;
 }
 
-// Step 1: read x,y,z,q[,r] in any column order.
+// Step 1: read x,y,z,q[,r] in any column order (radii: the overlap treatment of the direct sum).
 struct Charges {
   std::vector<Vec3> x;
   std::vector<double> q, r;
 };
 
-Charges read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("cannot open '{}'", path));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) names.push_back(line);
-  auto column = [&](const std::string& name) {
-    for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == name) return int(k);
-    return -1;
-  };
-  const int cx = column("x"), cy = column("y"), cz = column("z"), cq = column("q"), cr = column("r");
-  if (cx < 0 || cy < 0 || cz < 0 || cq < 0)
-    throw Error(fmt::format("'{}': the header needs columns x,y,z,q (and optionally r)", path));
+Charges read_charges(const std::string& path) {
+  const auto t = io::CsvTable::read(path, {{"x"}, {"y"}, {"z"}, {"q", true, -1.0, 1.0, "charge, C"},
+                                           {"r", false, 0.0, 1.0, "radius, m"}});
   Charges c;
-  std::vector<double> v(names.size());
-  for (std::size_t row = 1; std::getline(in, line); ++row) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    for (auto& value : v) {
-      std::string cell;
-      if (!std::getline(ss, cell, ',')) throw Error(fmt::format("'{}' row {}: too few columns", path, row));
-      value = std::stod(cell);
-    }
-    c.x.emplace_back(v[cx], v[cy], v[cz]);
-    c.q.push_back(v[cq]);
-    if (cr >= 0) c.r.push_back(v[cr]);
-  }
+  for (std::size_t i = 0; i < t.rows(); ++i) c.x.emplace_back(t.column("x")[i], t.column("y")[i], t.column("z")[i]);
+  c.q = t.column("q");
+  if (t.has("r")) c.r = t.column("r");
   return c;
+}
+
+// Before a long computation: its estimated time, and a refusal unless --allow-long was given.
+void check_cost(const Options& o, const Charges& c, const std::string& method) {
+  const double n = double(c.x.size());
+  // One core's rates on the project's machine (benchmarks/README.md): the direct sum 2.2e9 pair
+  // terms per second; Ewald's real space visits about half the box per charge (r_c = L/2) at
+  // about 1e8 pair terms per second (erfc and exp per pair).
+  double seconds = 0.0;
+  std::string what;
+  if (method == "direct sum") seconds = n * n / 2.2e9, what = fmt::format("the direct sum over {} charges ({:.2g} pair terms)", c.x.size(), n * n);
+  if (method == "ewald") seconds = 0.52 * n * n / 1e8, what = fmt::format("classic Ewald over {} charges ({:.2g} real-space pair terms)", c.x.size(), 0.52 * n * n);
+  io::confirm_cost("clog_field", what, seconds, o.allow_long, "--allow-long", "or use --method fmm or pme");
 }
 
 // Step 2: the method, through the library's one selection function.
@@ -157,9 +144,12 @@ void describe(const FieldSolver& solver, const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const Options o = parse(argc, argv);
-  const Charges c = read_csv(o.input);
+  bool help = false;
+  const Options o = parse(argc, argv, help);
+  if (help) return 0;
+  const Charges c = read_charges(o.input);
   auto solver = make_solver(o, c);
+  check_cost(o, c, solver->name());
   std::vector<Vec3> E(c.x.size());
   std::vector<double> phi(c.x.size());
 

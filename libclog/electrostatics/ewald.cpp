@@ -17,8 +17,7 @@ namespace clog::electrostatics {
 Ewald::Ewald(const EwaldParams& p) : params_(p) {
   for (int a = 0; a < 3; ++a) require_positive("Ewald", "box", p.box[a]);
   require_positive("Ewald", "permittivity", p.permittivity);
-  if (!(p.accuracy > 0.0 && p.accuracy < 0.1))
-    throw_out_of_range("Ewald", "accuracy", p.accuracy, "0 < accuracy < 0.1");
+  require_accuracy("Ewald", p.accuracy);
   require_non_negative("Ewald", "real_cutoff", p.real_cutoff);
   const double log_eps = std::sqrt(-std::log(p.accuracy));
   r_cut_ = p.real_cutoff > 0.0 ? p.real_cutoff : 0.5 * p.box.minCoeff();
@@ -32,9 +31,16 @@ void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<
   const double alpha = alpha_, rc2 = r_cut_ * r_cut_;
   const double two_alpha_over_sqrt_pi = 2.0 * alpha / std::sqrt(units::pi);
   // The pair term: erfc(αr)/r into φ and its field into E, for one displacement d = x_i − x_j.
+  // At r = 0 (the charge itself, or a coincident one) the pair is excluded, as the direct sum and
+  // the FMM exclude it: the reciprocal sum holds its smooth part erf(αr)/r → 2α/√π, removed here
+  // (for the charge itself this is the usual self term); its field is 0 by symmetry.
   auto add_pair = [&](const Vec3& d, double qj, Vec3& E, double& phi) {
     const double r2 = d.squaredNorm();
-    if (r2 >= rc2 || r2 == 0.0) return;  // r = 0: the charge itself (self term in finish())
+    if (r2 >= rc2) return;
+    if (r2 == 0.0) {
+      phi -= two_alpha_over_sqrt_pi * qj;
+      return;
+    }
     const double r = std::sqrt(r2);
     const double erfc_term = std::erfc(alpha * r) / r;
     phi += qj * erfc_term;
@@ -103,14 +109,12 @@ void Ewald::real_space_sum(const ChargeSet& c, std::span<Vec3> field, std::span<
 void Ewald::finish(const ChargeSet& c, std::span<Vec3> field, std::span<double> potential) const {
   const double V = params_.box.prod();
   const double k_c = 1.0 / (4.0 * units::pi * params_.permittivity);
-  const double two_alpha_over_sqrt_pi = 2.0 * alpha_ / std::sqrt(units::pi);
   double Q = 0.0;
   for (double q : c.charge) Q += q;
   for (std::size_t i = 0; i < field.size(); ++i) {
     field[i] *= k_c;
     if (!potential.empty())
-      potential[i] = k_c * (potential[i] - two_alpha_over_sqrt_pi * c.charge[i] -
-                            units::pi * Q / (V * alpha_ * alpha_));
+      potential[i] = k_c * (potential[i] - units::pi * Q / (V * alpha_ * alpha_));  // self term: real_space_sum
   }
 }
 

@@ -292,7 +292,7 @@ void FastMultipole::Tree::traverse(double theta, int p) {
 FastMultipole::FastMultipole(const FmmParams& params)
     : params_(params), coulomb_constant_(1.0 / (4.0 * units::pi * params.permittivity)) {
   require_positive("FastMultipole", "permittivity", params.permittivity);
-  require_in_range("FastMultipole", "accuracy", params.accuracy, 1e-12, 0.1);
+  require_accuracy("FastMultipole", params.accuracy);
   if (params.order < 0 || params.order > detail::max_expansion_order)
     throw_out_of_range("FastMultipole", "order", params.order, "0 (from accuracy) or 1 ... 40");
   if (params.opening_angle != 0.0 && !(params.opening_angle > 0.0 && params.opening_angle < 1.0))

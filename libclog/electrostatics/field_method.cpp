@@ -21,6 +21,7 @@ const char* periodicity_name(Periodicity p) {
 }  // namespace
 
 std::unique_ptr<FieldSolver> make_field_solver(const FieldMethodParams& p) {
+  require_accuracy("make_field_solver", p.accuracy);  // one rule, whichever method is picked
   if (p.cache_deposited) {
     if (p.periodicity != Periodicity::none)
       throw Error(fmt::format("make_field_solver: cache_deposited works with open boundaries only, "

@@ -66,9 +66,10 @@ PmeParams with_order(PmeParams p) {
   }
   return p;
 }
-// The real-space truncation gets a third of the error budget, the mesh the rest.
+// The real-space truncation gets a third of the error budget, the mesh the rest; at requests below
+// 3 min_accuracy the real space gets min_accuracy (the sums' round-off is of that order anyway).
 EwaldParams split_budget(EwaldParams e) {
-  e.accuracy /= 3.0;
+  e.accuracy = std::max(e.accuracy / 3.0, min_accuracy);
   return e;
 }
 }  // namespace
@@ -78,7 +79,8 @@ ParticleMeshEwald::ParticleMeshEwald(const PmeParams& params) : params_(with_ord
   if (p.order < 4 || p.order > 12 || p.order % 2)
     throw_out_of_range("ParticleMeshEwald", "order", p.order, "an even number in 4..12");
   require_positive("ParticleMeshEwald", "grid_factor", p.grid_factor);
-  Ewald check(p.ewald);  // validates box, permittivity, accuracy and cut-off now
+  require_accuracy("ParticleMeshEwald", p.ewald.accuracy);
+  Ewald check(p.ewald);  // validates box, permittivity and cut-off now
   grid_ = {0, 0, 0};
   if (p.ewald.real_cutoff > 0.0) setup(p.ewald.real_cutoff);
 }

@@ -19,7 +19,7 @@ SlabEwald::SlabEwald(const SlabParams& p) : params_(p) {
   require_positive("SlabEwald", "period_y", p.period_y);
   require_positive("SlabEwald", "period_z", p.period_z);
   require_positive("SlabEwald", "permittivity", p.permittivity);
-  require_in_range("SlabEwald", "accuracy", p.accuracy, 1e-12, 0.1);
+  require_accuracy("SlabEwald", p.accuracy);
   require_non_negative("SlabEwald", "gap", p.gap);
   const double thickness = p.x_max - p.x_min;
   // The error budget: a third for the images' structure, which decays as e^{−2π g/L} (Arnold,

@@ -62,6 +62,20 @@ long long parse_integer(std::string_view text, std::string_view what, long long 
   return v;
 }
 
+void confirm_cost(std::string_view program, std::string_view what, double seconds, bool confirmed,
+                  std::string_view confirm_option, std::string_view alternative) {
+  constexpr double a_minute = 60.0;
+  if (!(seconds > a_minute)) return;
+  const std::string estimate = seconds < 600.0    ? fmt::format("{:.1f} minutes", seconds / 60.0)
+                               : seconds < 3600.0 ? fmt::format("{:.0f} minutes", seconds / 60.0)
+                                                : fmt::format("{:.1f} hours", seconds / 3600.0);
+  if (!confirmed)
+    throw Error(fmt::format("{}: {} would take about {} on one core; give {} to run it anyway{}", program, what,
+                            estimate, confirm_option, alternative.empty() ? "" : fmt::format(", {}", alternative)));
+  std::fprintf(stderr, "%s: %s: about %s on one core (%s given)\n", std::string(program).c_str(),
+               std::string(what).c_str(), estimate.c_str(), std::string(confirm_option).c_str());
+}
+
 // --- Option -------------------------------------------------------------------------------------
 
 CommandLine::Option& CommandLine::Option::range(double lo, double hi) {
@@ -300,10 +314,11 @@ std::string CommandLine::help() const {
     const std::string left = o.metavar_.empty() ? o.name_ : o.name_ + " " + o.metavar_;
     text += fmt::format("  {:<28} {}\n", left, o.help_);
     std::string detail;
-    if (o.kind_ != Option::Kind::flag) detail = o.valid();
-    if (o.required_) detail += "; required";
-    else if (!o.default_.empty()) detail += "; default " + o.default_;
-    if (o.list_) detail += "; comma-separated, the option may be repeated";
+    const auto append = [&](const std::string& part) { detail += (detail.empty() ? "" : "; ") + part; };
+    if (o.kind_ != Option::Kind::flag && !(o.kind_ == Option::Kind::text && o.choices_.empty())) append(o.valid());
+    if (o.required_) append("required");
+    else if (!o.default_.empty()) append("default " + o.default_);
+    if (o.list_) append("comma-separated, the option may be repeated");
     if (!detail.empty()) text += fmt::format("  {:<28} ({})\n", "", detail);
   }
   text += fmt::format("  {:<28} {}\n", "-h, --help", "print this help and exit");

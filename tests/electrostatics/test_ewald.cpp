@@ -30,7 +30,7 @@ TEST_CASE("Ewald reproduces the NaCl Madelung constant to 1e-10") {
         x.emplace_back(i, j, k);
         q.push_back((i + j + k) % 2 ? -1.0 : 1.0);
       }
-  Ewald ewald({.box = Vec3(2, 2, 2), .permittivity = unit_eps, .accuracy = 1e-14, .real_cutoff = 3.0});
+  Ewald ewald({.box = Vec3(2, 2, 2), .permittivity = unit_eps, .accuracy = min_accuracy, .real_cutoff = 3.0});
   std::vector<Vec3> E(x.size());
   std::vector<double> phi(x.size());
   ewald.compute({x, q, {}}, E, phi);
@@ -44,7 +44,7 @@ TEST_CASE("Ewald reproduces the CsCl Madelung constant") {
   // Ions at (0,0,0) and (½,½,½) of a unit cube; d = √3/2; M = 1.762674773070988 (Glasser & Zucker).
   const std::vector<Vec3> x{Vec3(0, 0, 0), Vec3(0.5, 0.5, 0.5)};
   const std::vector<double> q{1.0, -1.0};
-  Ewald ewald({.box = Vec3(1, 1, 1), .permittivity = unit_eps, .accuracy = 1e-14, .real_cutoff = 2.0});
+  Ewald ewald({.box = Vec3(1, 1, 1), .permittivity = unit_eps, .accuracy = min_accuracy, .real_cutoff = 2.0});
   std::vector<Vec3> E(2);
   std::vector<double> phi(2);
   ewald.compute({x, q, {}}, E, phi);
@@ -96,7 +96,7 @@ TEST_CASE("Ewald input is validated") {
 
 TEST_CASE("smooth PME agrees with classic Ewald within the requested accuracy") {
   // Random charges of one sign (net charge, as in the clogging scene) in an elongated box;
-  // relative L2 error of the field against classic Ewald at 1e-13.
+  // relative L2 error of the field against classic Ewald at min_accuracy (1e-12).
   Rng rng(7);
   const Vec3 box(4.0, 2.0, 3.0);
   std::vector<Vec3> x(60);
@@ -107,7 +107,7 @@ TEST_CASE("smooth PME agrees with classic Ewald within the requested accuracy") 
   }
   std::vector<Vec3> E_ref(x.size()), E(x.size());
   std::vector<double> phi_ref(x.size()), phi(x.size());
-  Ewald({.box = box, .permittivity = unit_eps, .accuracy = 1e-13}).compute({x, q, {}}, E_ref, phi_ref);
+  Ewald({.box = box, .permittivity = unit_eps, .accuracy = min_accuracy}).compute({x, q, {}}, E_ref, phi_ref);
   for (double accuracy : {1e-4, 1e-6, 1e-8}) {
     ParticleMeshEwald pme({.ewald = {.box = box, .permittivity = unit_eps, .accuracy = accuracy}});
     pme.compute({x, q, {}}, E, phi);

@@ -1,5 +1,7 @@
 // Method selection (make_field_solver, CoulombEffect): names and boundary conditions, "auto", the
 // refusals; and that the methods agree where their boundary conditions meet.
+#include <limits>
+#include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -30,6 +32,26 @@ TEST_CASE("make_field_solver refuses a method that does not suit the boundary co
                     Catch::Contains("open boundaries"));
   CHECK_THROWS_WITH(make_field_solver({.method = "pme"}), Catch::Contains("periodicity"));
   CHECK_THROWS_WITH(make_field_solver({.method = "multigrid"}), Catch::Contains("multigrid"));
+}
+
+TEST_CASE("one accuracy rule for every method: 1e-12 to 0.1") {
+  // Issue 15, item 16: direct and auto took 2, NaN and −1, Ewald and PME took 1e-20 (an 80³ grid)
+  // while the FMM refused below 1e-12.
+  const Vec3 hi(1e-4, 1e-4, 1e-4);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const char* method : {"direct", "auto", "fmm", "ewald", "pme"}) {
+    INFO(method);
+    const bool periodic = std::string(method) == "ewald" || std::string(method) == "pme";
+    FieldMethodParams p{.method = method, .periodicity = periodic ? Periodicity::xyz : Periodicity::none, .box_hi = hi};
+    for (double bad : {2.0, nan, -1.0, 1e-20, 0.0}) {
+      p.accuracy = bad;
+      CHECK_THROWS_WITH(make_field_solver(p), Catch::Contains("accuracy") && Catch::Contains("1e-12 <= accuracy <= 0.1"));
+    }
+    for (double good : {min_accuracy, 1e-6, max_accuracy}) {
+      p.accuracy = good;
+      CHECK_NOTHROW(make_field_solver(p));
+    }
+  }
 }
 
 TEST_CASE("net charge: the open methods agree with each other, the slab with its own images") {

@@ -40,8 +40,9 @@ class Ewald final : public FieldSolver {
   double splitting() const { return alpha_; }  ///< α, 1/m
 
   /// Building blocks shared with particle-mesh Ewald. real_space_sum writes the real-space sums
-  /// Σ_j Σ'_n q_j erfc(αr)/r and its field (without the factor k); finish adds the self term and
-  /// the background to φ and multiplies both by k = 1/(4π ε).
+  /// Σ_j Σ'_n q_j erfc(αr)/r and its field (without the factor k), and removes the smooth part
+  /// 2α q_j/√π of every pair at r = 0 (the self term, and coincident charges: see FieldSolver);
+  /// finish adds the background to φ and multiplies both by k = 1/(4π ε).
   void real_space_sum(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) const;
   void finish(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) const;
   double real_cutoff() const { return r_cut_; }

@@ -34,6 +34,13 @@ struct FieldBoundaries {
   bool origin_matters = false;
 };
 
+/// The accuracy requests (relative field error) that every method accepts, one rule for all: from
+/// 1e-12, a few hundred times double round-off in the sums, to 0.1. The exact direct sum accepts
+/// and ignores them, so that a request valid for one method is valid for every method.
+inline constexpr double min_accuracy = 1e-12, max_accuracy = 0.1;
+/// Checks min_accuracy <= accuracy <= max_accuracy (clog::Error naming `where` otherwise).
+void require_accuracy(std::string_view where, double accuracy);
+
 /// Checks a ChargeSet and its output spans at a solver's boundary: matching sizes, finite
 /// positions and charges, radii finite and >= 0 (clog::Error naming `where`, the charge index and
 /// the coordinate). Every FieldSolver calls it first, so that a non-finite input never reaches a
@@ -45,6 +52,12 @@ void check_charge_set(std::string_view where, const ChargeSet& charges, std::spa
 /// boundaries, exact; the reference), FastMultipole, Ewald, ParticleMeshEwald, SlabEwald (the
 /// paper's mixed periodicity), ImageSum (finite image sets) and StaticCakeField; a distributed
 /// solver can slot in through the same interface later.
+///
+/// Coincident charges, one treatment for every method: two point charges at exactly the same
+/// position (and a charge and itself) do not act on each other, in the field or the potential;
+/// each still acts on every other charge and, with periodic boundaries, on the other's images.
+/// (With radii, DirectSum's overlap treatment applies instead: φ gets q_j/(r_i + r_j), E gets 0.)
+/// tests/electrostatics/test_hard_cases.cpp checks that all methods agree on it.
 class FieldSolver {
  public:
   virtual ~FieldSolver() = default;

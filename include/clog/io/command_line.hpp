@@ -30,6 +30,12 @@ double parse_real(std::string_view text, std::string_view what);
 /// Reads a complete integer in [lo, hi] from `text`; clog::Error naming `what` otherwise.
 long long parse_integer(std::string_view text, std::string_view what, long long lo, long long hi);
 
+/// Before work estimated to take `seconds` (e.g. an O(N²) sum): above a minute, prints the estimate
+/// on stderr when `confirmed`, and otherwise throws clog::Error saying what would take how long,
+/// the option that confirms it (`confirm_option`) and the way out (`alternative`).
+void confirm_cost(std::string_view program, std::string_view what, double seconds, bool confirmed,
+                  std::string_view confirm_option, std::string_view alternative = {});
+
 class CommandLine {
  public:
   /// One declared option. Its modifiers return *this, so they chain after CommandLine::add().
