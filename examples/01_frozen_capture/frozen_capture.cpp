@@ -24,9 +24,9 @@
 //
 // Run: build/bin/clog_frozen_capture [--t-end 120] [--volume-fraction 0.005] [--frames 60]
 //        [--seed 1] [--grid-spacing 1] [--output out/01_frozen_capture] [--restart FILE] [--quiet]
+//      (--help lists every option with its range; every option is checked before any work)
 // =================================================================================================
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -153,38 +153,26 @@ std::size_t capture_touching(Simulation& sim) {
 // -------------------------------------------------------------------------------------------------
 // Command line.
 // -------------------------------------------------------------------------------------------------
-Parameters parse(int argc, char** argv) {
+Parameters parse(int argc, char** argv, bool& help) {
   Parameters p;
-  for (int a = 1; a < argc; ++a) {
-    const std::string_view key = argv[a];
-    auto value = [&]() -> std::string_view {
-      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
-      return argv[++a];
-    };
-    auto number = [&](std::string_view s) {
-      double d = 0;
-      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-      if (ec != std::errc() || end != s.data() + s.size())
-        throw Error(fmt::format("option {}: '{}' is not a number", key, s));
-      return d;
-    };
-    if (key == "--t-end") p.t_end_tilde = number(value());
-    else if (key == "--volume-fraction") p.volume_fraction = number(value());
-    else if (key == "--frames") p.frames = int(number(value()));
-    else if (key == "--seed") p.seed = std::uint64_t(number(value()));
-    else if (key == "--grid-spacing") p.grid_spacing_in_rp = number(value());
-    else if (key == "--output") p.output = value();
-    else if (key == "--restart") p.restart = value();
-    else if (key == "--quiet") p.quiet = true;
-    else throw Error(fmt::format("unknown option '{}' (see the header of frozen_capture.cpp)", key));
-  }
-  require_positive("--t-end", "t_end_tilde", p.t_end_tilde);
-  require_in_range("--frames", "frames", p.frames, 1, 100000);
+  io::CommandLine cli("clog_frozen_capture", "Frozen capture of particles on a fiber in the paper's pore: a particle "
+                                             "touching the fiber or a deposit sticks where it is.");
+  cli.add("--t-end", p.t_end_tilde, "end time, in r_f / U0").range(0.0, 1e4).above(0.0);
+  cli.add("--volume-fraction", p.volume_fraction, "particle volume fraction at the inlet").range(0.0, 0.3).above(0.0);
+  cli.add("--frames", p.frames, "ParaView frames over the run").range(1, 100000);
+  cli.add("--seed", p.seed, "seed of the inlet's random positions");
+  cli.add("--grid-spacing", p.grid_spacing_in_rp, "gas grid spacing, in r_p (dividing 300, 30 and 40)").range(0.5, 5.0);
+  cli.add("--output", p.output, "output folder").metavar("DIR");
+  cli.add("--restart", p.restart, "checkpoint to continue from").metavar("FILE");
+  cli.flag("--quiet", p.quiet, "no progress line");
+  help = !cli.parse(argc, argv);
   return p;
 }
 
 int main(int argc, char** argv) try {
-  const Parameters par = parse(argc, argv);
+  bool help = false;
+  const Parameters par = parse(argc, argv, help);
+  if (help) return 0;
   const double rp = par.particle_radius;
 
   // Step 3: the domain — X = 300 r_p, Y = 30 r_p, Z = 40 r_p; open along the flow (x), periodic in

@@ -18,21 +18,22 @@
 //
 // Run: build/bin/clog_collision [--radius 1e-6] [--density 2500] [--youngs-modulus 2e8]
 //        [--poisson 0.33] [--restitution 0.7] [--friction 0.3] [--surface-energy 0.01] [--wall]
-//        (--velocity V | --sweep VMIN VMAX N) [--find-sticking-velocity]
+//        (--velocity V | --sweep VMIN VMAX N) [--find-sticking-velocity]   (--help: ranges)
 // Output: CSV on stdout, header v_in,v_out,e_eff,contact_time,max_tensile_force,stuck (SI).
 // =================================================================================================
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <limits>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include <clog/contact.hpp>  // ImpactSetup, simulate_impact, Material
 #include <clog/core.hpp>     // clog::Error and the input checks
+#include <clog/io.hpp>       // CommandLine
 
 using namespace clog;
 using namespace clog::contact;
@@ -48,50 +49,37 @@ struct Options {
   bool single = false;       // one impact at --velocity
 };
 
-double number(std::string_view key, std::string_view s) {
-  double d = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-  if (ec != std::errc() || end != s.data() + s.size())
-    throw Error(fmt::format("option {}: '{}' is not a number", key, s));
-  return d;
-}
-
-Options parse(int argc, char** argv) {
+Options parse(int argc, char** argv, bool& help) {
   Options o;
   o.impact.material.surface_energy = 10e-3;
-  bool speed_given = false;
-  for (int a = 1; a < argc; ++a) {
-    const std::string_view key = argv[a];
-    auto value = [&] {
-      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
-      return number(key, argv[++a]);
-    };
-    Material& m = o.impact.material;
-    if (key == "--radius") o.impact.radius = value();
-    else if (key == "--density") o.impact.density = value();
-    else if (key == "--youngs-modulus") m.youngs_modulus = value();
-    else if (key == "--poisson") m.poisson_ratio = value();
-    else if (key == "--restitution") m.restitution = value();
-    else if (key == "--friction") m.friction = value();
-    else if (key == "--surface-energy") m.surface_energy = value();
-    else if (key == "--wall") o.impact.wall = true;
-    else if (key == "--velocity") o.impact.speed = value(), speed_given = true;
-    else if (key == "--sweep") {
-      o.v_min = value();
-      o.v_max = value();
-      o.count = int(value());
-      require_positive("--sweep", "VMIN", o.v_min);
-      if (!(o.v_max > o.v_min)) throw_out_of_range("--sweep", "VMAX", o.v_max, "> VMIN");
-      require_in_range("--sweep", "N", o.count, 1, 100000);
-      speed_given = true;
-    } else if (key == "--find-sticking-velocity") o.find_sticking = true;
-    else throw Error(fmt::format("unknown option '{}' (see the header of collision.cpp)", key));
-  }
+  Material& m = o.impact.material;
+  io::CommandLine cli("clog_collision", "A binary collision of adhesive microspheres (JKR contact with damping): "
+                                        "rebound speed, effective restitution and sticking (CSV on stdout).");
+  cli.add("--radius", o.impact.radius, "sphere radius, m").range(0.0, 1.0).above(0.0);
+  cli.add("--density", o.impact.density, "sphere density, kg/m3").range(0.0, 1e5).above(0.0);
+  cli.add("--youngs-modulus", m.youngs_modulus, "Young's modulus E, Pa").range(0.0, 1e13).above(0.0);
+  cli.add("--poisson", m.poisson_ratio, "Poisson's ratio").range(0.0, 0.5);
+  cli.add("--restitution", m.restitution, "the material's coefficient of restitution e").range(0.0, 1.0).above(0.0);
+  cli.add("--friction", m.friction, "friction coefficient").range(0.0, 10.0);
+  cli.add("--surface-energy", m.surface_energy, "surface energy gamma, J/m2 (0: no adhesion)").range(0.0, 10.0);
+  cli.flag("--wall", o.impact.wall, "one sphere hits a flat wall of the same material");
+  cli.add("--velocity", o.impact.speed, "one impact at this approach speed, m/s").range(0.0, 1e4).above(0.0);
+  cli.add_reals("--sweep", 3, "N log-spaced impact speeds from VMIN to VMAX, m/s", [&](const std::vector<double>& v) {
+       o.v_min = v[0], o.v_max = v[1];
+       require_positive("clog_collision: option --sweep", "VMIN", o.v_min);
+       if (!(o.v_max > o.v_min)) throw_out_of_range("clog_collision: option --sweep", "VMAX", o.v_max, "> VMIN");
+       if (!(v[2] >= 1 && v[2] <= 100000 && v[2] == std::floor(v[2])))  // "--sweep 0.1 1 2.7" was truncated
+         throw Error(fmt::format("clog_collision: option --sweep: N = {} is out of range (valid: an integer in [1, 100000])", v[2]));
+       o.count = int(v[2]);
+     }).metavar("VMIN VMAX N");
+  cli.flag("--find-sticking-velocity", o.find_sticking, "bisect for the speed below which the spheres stick");
+  help = !cli.parse(argc, argv);
+  if (help) return o;
   o.impact.material.validate("clog_collision");
-  if (!speed_given && !o.find_sticking) throw Error("give --velocity V or --sweep VMIN VMAX N");
-  require_positive("--velocity", "velocity (m/s)", o.impact.speed);
-  require_finite("--velocity", "velocity (m/s)", o.impact.speed);
-  o.single = speed_given && o.count == 0;
+  if (cli.given("--velocity") && cli.given("--sweep")) throw Error("clog_collision: give --velocity V or --sweep VMIN VMAX N, not both");
+  if (!cli.given("--velocity") && !cli.given("--sweep") && !o.find_sticking)
+    throw Error("clog_collision: give --velocity V, --sweep VMIN VMAX N or --find-sticking-velocity (run clog_collision --help)");
+  o.single = cli.given("--velocity");
   return o;
 }
 
@@ -131,7 +119,9 @@ Sticking sticking_velocity(ImpactSetup s) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const Options o = parse(argc, argv);
+  bool help = false;
+  const Options o = parse(argc, argv, help);
+  if (help) return 0;
   fmt::print("v_in,v_out,e_eff,contact_time,max_tensile_force,stuck\n");
   if (o.count > 0) {
     for (int k = 0; k < o.count; ++k) {

@@ -11,7 +11,7 @@ endif()
 # The library target is clog_drag already; the program is named clog_drag by OUTPUT_NAME.
 add_executable(clog_example_drag drag.cpp)
 set_target_properties(clog_example_drag PROPERTIES OUTPUT_NAME clog_drag)
-target_link_libraries(clog_example_drag PRIVATE clog::drag)
+target_link_libraries(clog_example_drag PRIVATE clog::drag clog::io)
 if(COMMAND clog_set_warnings)
   clog_set_warnings(clog_example_drag)
 endif()

@@ -20,9 +20,9 @@
 // Run: build/bin/clog_drag --closure stokes|benyahia|wen-yu|di-felice --solid-fraction PHI
 //                          --reynolds RE
 //      build/bin/clog_drag --table [--closure NAME]   (CSV: closure,solid_fraction,reynolds,f)
+//      build/bin/clog_drag --help
 // =================================================================================================
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -34,6 +34,7 @@
 
 #include <clog/core/error.hpp>  // clog::Error
 #include <clog/drag.hpp>        // closures, make_drag_closure, drag_closure_names
+#include <clog/io.hpp>          // CommandLine
 
 using namespace clog;
 
@@ -49,32 +50,22 @@ struct Options {
   bool closure_given = false;
 };
 
-double parse_number(std::string_view key, std::string_view s) {
-  double d = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-  if (ec != std::errc() || end != s.data() + s.size())
-    throw Error(fmt::format("option {}: '{}' is not a number", key, s));
-  return d;
-}
-
-Options parse(int argc, char** argv) {
+Options parse(int argc, char** argv, bool& help) {
   Options o;
-  for (int a = 1; a < argc; ++a) {
-    const std::string_view key = argv[a];
-    auto value = [&]() -> std::string_view {
-      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
-      return argv[++a];
-    };
-    if (key == "--closure") {
-      o.closure = value();
-      o.closure_given = true;
-    } else if (key == "--solid-fraction") o.solid_fraction = parse_number(key, value());
-    else if (key == "--reynolds") o.reynolds = parse_number(key, value());
-    else if (key == "--table") o.table = true;
-    else throw Error(fmt::format("unknown option '{}' (see the header of drag.cpp)", key));
-  }
+  io::CommandLine cli("clog_drag", "The friction factor f(Re_p, phi_f) of a drag closure (the paper's Eq. 5), "
+                                   "for one (phi, Re_p) or as a CSV table.");
+  cli.add("--closure", o.closure, "drag closure").choices(drag::drag_closure_names());
   // φ = 1 is no gas at all; the closures accept 0 <= φ < 1 (they check φ_f = 1 − φ themselves).
-  require_in_range("clog_drag", "solid_fraction", o.solid_fraction, 0.0, 1.0);
+  cli.add("--solid-fraction", o.solid_fraction, "solid volume fraction phi = 1 - phi_f").range(0.0, 1.0);
+  cli.add("--reynolds", o.reynolds, "particle Reynolds number Re_p").range(0.0, 1e6);
+  cli.flag("--table", o.table, "a CSV table over phi and Re_p instead of one value");
+  help = !cli.parse(argc, argv);
+  if (help) return o;
+  o.closure_given = cli.given("--closure");
+  if (!o.table && !(cli.given("--solid-fraction") && cli.given("--reynolds")))  // a missing --reynolds became 0
+    throw Error("clog_drag: give --solid-fraction PHI and --reynolds RE, or --table (run clog_drag --help)");
+  if (o.table && (cli.given("--solid-fraction") || cli.given("--reynolds")))
+    throw Error("clog_drag: --table covers its own grid of phi and Re_p: do not combine it with --solid-fraction or --reynolds");
   return o;
 }
 
@@ -118,7 +109,9 @@ void print_table(const Options& o) {
 }
 
 int main(int argc, char** argv) try {
-  const Options o = parse(argc, argv);
+  bool help = false;
+  const Options o = parse(argc, argv, help);
+  if (help) return 0;
   if (o.table) print_table(o);
   else print_one(o);
   return 0;

@@ -14,20 +14,18 @@
 //
 // Builds on: nothing. Expected output: README.md beside this file.
 //
-// Run: build/bin/clog_voronoi --input particles.csv --output phi.csv
+// Run: build/bin/clog_voronoi --input particles.csv --output phi.csv   (--help lists the options)
 //        [--box XMIN XMAX YMIN YMAX ZMIN ZMAX] [--periodic none|yz|xyz]
 //        [--fiber X Y RADIUS]   (a fiber along z through (X, Y), e.g. the paper's fiber)
-//        [--quadrature N]       (points per axis measuring cell parts inside a fiber; default 32)
+//        [--quadrature N]       (points per axis measuring cell parts inside a fiber; 4…256, default 32)
 // Input: CSV with header x,y,z,r (SI, any column order). Output: CSV with header phi_local, one
 // row per input particle in input order, written atomically.
 // =================================================================================================
 
-#include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,12 +34,12 @@
 
 #include <clog/analysis.hpp>  // voronoi_cell_volumes, local_volume_fraction, histogram
 #include <clog/core.hpp>      // Domain, Error
-#include <clog/io.hpp>        // write_file_atomically
+#include <clog/io.hpp>        // CommandLine, CsvTable, write_file_atomically
 
 using namespace clog;
 
 // -------------------------------------------------------------------------------------------------
-// Step 0: options.
+// Step 0: options, on the shared command line (io::CommandLine).
 // -------------------------------------------------------------------------------------------------
 struct Options {
   std::string input, output;
@@ -53,88 +51,49 @@ struct Options {
   int quadrature = 32;
 };
 
-double parse_number(std::string_view key, std::string_view s) {
-  double d = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-  if (ec != std::errc() || end != s.data() + s.size())
-    throw Error(fmt::format("option {}: '{}' is not a number", key, s));
-  return d;
-}
-
-Options parse(int argc, char** argv) {
+Options parse(int argc, char** argv, bool& help) {
   Options o;
-  for (int a = 1; a < argc; ++a) {
-    const std::string_view key = argv[a];
-    auto value = [&]() -> std::string_view {
-      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
-      return argv[++a];
-    };
-    if (key == "--input") o.input = value();
-    else if (key == "--output") o.output = value();
-    else if (key == "--box") {
-      for (double& b : o.box) b = parse_number(key, value());
-      o.box_given = true;
-    } else if (key == "--periodic") o.periodic = value();
-    else if (key == "--fiber") {
-      o.fiber = true;
-      o.fiber_x = parse_number(key, value());
-      o.fiber_y = parse_number(key, value());
-      o.fiber_radius = parse_number(key, value());
-    } else if (key == "--quadrature") o.quadrature = int(parse_number(key, value()));
-    else throw Error(fmt::format("unknown option '{}' (see the header of voronoi.cpp)", key));
-  }
-  if (o.input.empty() || o.output.empty()) throw Error("--input and --output are required");
-  if (o.periodic != "none" && o.periodic != "yz" && o.periodic != "xyz")
-    throw Error(fmt::format("--periodic {} is not one of none, yz, xyz", o.periodic));
-  if (o.periodic != "none" && !o.box_given)
-    throw Error("--periodic needs --box (the period is the box)");
+  io::CommandLine cli("clog_voronoi", "Local volume fraction phi_L = V_p / W_i of spheres (x,y,z,r from a CSV file) "
+                                      "by radical Voronoi tessellation (the paper's Sec. III D, Fig. 8a).");
+  cli.add("--input", o.input, "CSV file of spheres: columns x,y,z,r (m); other columns are ignored").metavar("FILE").required();
+  cli.add("--output", o.output, "CSV file written: phi_local per sphere, in input order").metavar("FILE").required();
+  cli.add_reals("--box", 6, "the box XMIN XMAX YMIN YMAX ZMIN ZMAX (m); default: the spheres' bounding box",
+                [&](const std::vector<double>& v) { std::copy(v.begin(), v.end(), o.box), o.box_given = true; })
+      .metavar("XMIN XMAX YMIN YMAX ZMIN ZMAX");
+  cli.add("--periodic", o.periodic, "periodic axes of the box").choices({"none", "yz", "xyz"});
+  cli.add_reals("--fiber", 3, "a fiber along z through (X, Y) with radius R (m), e.g. the paper's fiber",
+                [&](const std::vector<double>& v) {
+                  o.fiber = true, o.fiber_x = v[0], o.fiber_y = v[1], o.fiber_radius = v[2];
+                  require_positive("clog_voronoi: option --fiber", "R", o.fiber_radius);
+                })
+      .metavar("X Y R");
+  // 256³ points per cut cell is already 1.7e7 per particle touching a fiber (minutes per cake).
+  cli.add("--quadrature", o.quadrature, "points per axis measuring the part of a cell inside a fiber").range(4, 256);
+  help = !cli.parse(argc, argv);
+  if (help) return o;
+  if (o.box_given)
+    for (int a = 0; a < 3; ++a)
+      if (!(o.box[2 * a + 1] > o.box[2 * a]))
+        throw Error(fmt::format("clog_voronoi: option --box: axis {} has max {} <= min {} (valid: max > min)", "xyz"[a],
+                                o.box[2 * a + 1], o.box[2 * a]));
+  if (o.periodic != "none" && !o.box_given) throw Error("clog_voronoi: option --periodic needs --box (the period is the box)");
   return o;
 }
 
 // -------------------------------------------------------------------------------------------------
-// Step 1: read x,y,z,r in any column order.
+// Step 1: read x,y,z,r in any column order (a run's deposit also has q: ignored).
 // -------------------------------------------------------------------------------------------------
 struct Spheres {
   std::vector<Vec3> x;
   std::vector<double> r;
 };
 
-Spheres read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("cannot open '{}'", path));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    names.push_back(line);
-  }
-  auto column = [&](const std::string& name) {
-    for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == name) return int(k);
-    return -1;
-  };
-  const int cx = column("x"), cy = column("y"), cz = column("z"), cr = column("r");
-  if (cx < 0 || cy < 0 || cz < 0 || cr < 0)
-    throw Error(fmt::format("'{}': the header needs columns x,y,z,r", path));
+Spheres read_spheres(const std::string& path) {
+  const auto t = io::CsvTable::read(path, {{"x"}, {"y"}, {"z"}, {"r", true, 1e-300, 1.0, "radius, m, > 0"}},
+                                    io::OtherColumns::ignore);
   Spheres s;
-  std::vector<double> v(names.size());
-  for (std::size_t row = 1; std::getline(in, line); ++row) {
-    if (line.empty() || line == "\r") continue;
-    std::stringstream ss(line);
-    for (auto& value : v) {
-      std::string cell;
-      if (!std::getline(ss, cell, ','))
-        throw Error(fmt::format("'{}' row {}: too few columns", path, row));
-      try {
-        value = std::stod(cell);
-      } catch (const std::exception&) {
-        throw Error(fmt::format("'{}' row {}: '{}' is not a number", path, row, cell));
-      }
-    }
-    s.x.emplace_back(v[cx], v[cy], v[cz]);
-    s.r.push_back(v[cr]);
-  }
+  for (std::size_t i = 0; i < t.rows(); ++i) s.x.emplace_back(t.column("x")[i], t.column("y")[i], t.column("z")[i]);
+  s.r = t.column("r");
   return s;
 }
 
@@ -157,8 +116,10 @@ Domain make_domain(const Options& o, const Spheres& s) {
 }
 
 int main(int argc, char** argv) try {
-  const Options o = parse(argc, argv);
-  const Spheres s = read_csv(o.input);
+  bool help = false;
+  const Options o = parse(argc, argv, help);
+  if (help) return 0;
+  const Spheres s = read_spheres(o.input);
   const Domain domain = make_domain(o, s);
 
   // Step 3: the tessellation. A fiber along z, if given, bounds the cells (see voronoi.hpp for how
@@ -185,6 +146,10 @@ int main(int argc, char** argv) try {
     std::fprintf(stderr, "  [%.1f, %.1f%c  %6zu  %8.4f\n", double(k) * h.bin_width, double(k + 1) * h.bin_width,
                  k + 1 == h.counts.size() ? ']' : ')', h.counts[k], h.fraction(k));
   std::fprintf(stderr, "  mean phi_local = %.4f\n", h.mean);
+  const auto empty = std::size_t(std::count_if(phi.begin(), phi.end(), [](double p) { return std::isinf(p); }));
+  if (empty)  // a sphere swallowed by a larger overlapping one (voronoi.hpp)
+    std::fprintf(stderr, "  warning: %zu spheres have an empty power cell (phi_local = inf, left out of the mean): "
+                 "each lies inside a larger overlapping sphere\n", empty);
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "error: %s\n", e.what());

@@ -26,18 +26,14 @@
 //        [--closure benyahia] [--gas grid|potential] [--gas-state FILE.gas] [--grid-spacing 1]
 //        [--fiber-x 50] [--particle-radius 1] [--grid NY NZ]
 //        [--release-grid nodal|cell-centred] [--coulomb-images open|shell|all] [--map FILE.csv] [--trajectories FILE.csv] [--threads T]
-//        [--inertialess]
+//        [--inertialess] [--allow-long]       (--help lists every option with its range)
 // =================================================================================================
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -78,61 +74,47 @@ struct Parameters {
   std::string coulomb_images = "open";  // open | shell | all, as the clogging run (example 08)
   int threads = 0;
   bool inertia = true;
+  bool allow_long = false;
 };
 
-double number(std::string_view key, std::string_view s) {
-  double d = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-  if (ec != std::errc() || end != s.data() + s.size())
-    throw Error(fmt::format("option {}: '{}' is not a number", key, s));
-  return d;
-}
-
-Parameters parse(int argc, char** argv) {
+Parameters parse(int argc, char** argv, bool& help) {
   Parameters p;
-  for (int a = 1; a < argc; ++a) {
-    const std::string_view key = argv[a];
-    auto value = [&]() -> std::string_view {
-      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
-      return argv[++a];
-    };
-    if (key == "--deposit") p.deposit_file = value();
-    else if (key == "--deposited") p.deposited = int(number(key, value()));
-    else if (key == "--kappa") p.kappa.push_back(number(key, value()));
-    else if (key == "--tolerance") p.tolerance = number(key, value());
-    else if (key == "--closure") p.closure = value();
-    else if (key == "--gas") p.gas = value();
-    else if (key == "--grid-spacing") p.grid_spacing_in_rp = number(key, value());
-    else if (key == "--gas-state") p.gas_state = value();
-    else if (key == "--fiber-x") p.fiber_x_in_rp = number(key, value());
-    else if (key == "--particle-radius") p.rp = 1e-6 * number(key, value());
-    else if (key == "--grid") {
-      p.ny = int(number(key, value()));
-      p.nz = int(number(key, value()));
-    } else if (key == "--release-grid") p.release_grid = value();
-    else if (key == "--coulomb-images") p.coulomb_images = value();
-    else if (key == "--map") p.map_file = value();
-    else if (key == "--trajectories") p.trajectory_file = value();
-    else if (key == "--threads") {
-      const double t = number(key, value());
-      if (!(t >= 1 && t <= analysis::max_capture_threads && t == std::floor(t)))
-        throw Error(fmt::format("option --threads: {} is out of range (valid: an integer in [1, {}]; omitted: all cores)",
-                                t, analysis::max_capture_threads));
-      p.threads = int(t);
-    }
-    else if (key == "--inertialess") p.inertia = false;
-    else throw Error(fmt::format("unknown option '{}' (see the header of capture.cpp)", key));
-  }
+  io::CommandLine cli("clog_capture", "Capture efficiency eta = captured / released of a frozen deposit by test "
+                                      "particles released on a grid of the inlet plane (the paper's Sec. III B, Figs. 5-6).");
+  cli.add("--deposit", p.deposit_file, "CSV file of the deposit: columns x,y,z,r (m); other columns (q) are ignored").metavar("FILE");
+  cli.add("--deposited", p.deposited, "without --deposit: particles of a synthetic deposit on the fiber's upstream half").range(0, 5000);
+  cli.add("--kappa", p.kappa, "charge parameters kappa_q (Eq. 13); default: Table II, Series 1 (0,0.035,0.079,0.107,0.14)").range(0.0, 1.0);
+  cli.add("--tolerance", p.tolerance, "relative tolerance of ARKODE on each trajectory").range(1e-12, 1e-2);
+  cli.add("--closure", p.closure, "drag closure").choices(drag::drag_closure_names());
+  cli.add("--gas", p.gas, "the frozen gas: grid (the clean pore solved) or potential (analytic flow past the fibers)")
+      .choices({"grid", "potential"});
+  cli.add("--gas-state", p.gas_state, "a clogging run's own gas (example 08 --snapshots), with --gas grid").metavar("FILE.gas");
+  cli.add("--grid-spacing", p.grid_spacing_in_rp, "gas grid spacing, in r_p").range(0.5, 5.0);
+  cli.add("--fiber-x", p.fiber_x_in_rp, "fiber axis x, in r_p").range(30.0, 270.0);
+  double radius_um = p.rp * 1e6;
+  cli.add("--particle-radius", radius_um, "particle radius r_p, in um").range(0.5, 10.0);
+  cli.add_reals("--grid", 2, "release points NY NZ across the inlet plane (the paper: 15 20)", [&](const std::vector<double>& v) {
+    for (int k = 0; k < 2; ++k)
+      if (!(v[k] >= 1 && v[k] <= 1000 && v[k] == std::floor(v[k])))
+        throw Error(fmt::format("clog_capture: option --grid: {} is out of range (valid: an integer in [1, 1000])", v[k]));
+    p.ny = int(v[0]), p.nz = int(v[1]);
+  }).metavar("NY NZ");
+  cli.add("--release-grid", p.release_grid, "where on the grid the test particles start (docs/reproduction.md)")
+      .choices({"nodal", "cell-centred"});
+  cli.add("--coulomb-images", p.coulomb_images, "images in the frozen charges' field, as the clogging run")
+      .choices({"open", "shell", "all"});
+  cli.add("--map", p.map_file, "CSV file written: the outcome of every release point (Fig. 5b)").metavar("FILE");
+  cli.add("--trajectories", p.trajectory_file, "CSV file written: every test particle's path (Fig. 5a)").metavar("FILE");
+  cli.add("--threads", p.threads, "threads of the trajectory loop (0: all cores)").range(0, analysis::max_capture_threads);
+  cli.flag("--inertialess", p.inertia, "test particles follow the gas plus the Coulomb drift (no inertia)", false);
+  cli.flag("--allow-long", p.allow_long, "run even when the estimated time exceeds a minute");
+  help = !cli.parse(argc, argv);
+  p.rp = radius_um * 1e-6;
   if (p.kappa.empty()) p.kappa = {0.0, 0.035, 0.079, 0.107, 0.14};
-  if (p.coulomb_images != "open" && p.coulomb_images != "shell" && p.coulomb_images != "all")
-    throw Error(fmt::format("option --coulomb-images: '{}' is out of range (valid: open, shell, all)", p.coulomb_images));
-  if (p.release_grid != "nodal" && p.release_grid != "cell-centred")
-    throw Error(fmt::format("option --release-grid: '{}' is out of range (valid: nodal, cell-centred)", p.release_grid));
-  require_in_range("--deposited", "deposited", p.deposited, 0, 5000);
-  require_in_range("--fiber-x", "fiber axis x (in r_p)", p.fiber_x_in_rp, 30.0, 270.0);
-  require_in_range("--particle-radius", "particle radius (in um)", p.rp * 1e6, 0.5, 10.0);
   if (!p.gas_state.empty() && p.gas != "grid")
-    throw Error("option --gas-state: a run's gas is a grid gas (do not combine it with --gas potential)");
+    throw Error("clog_capture: option --gas-state: a run's gas is a grid gas (do not combine it with --gas potential)");
+  if (!p.deposit_file.empty() && cli.given("--deposited"))
+    throw Error("clog_capture: options --deposit and --deposited both give the deposit: give one of them");
   return p;
 }
 
@@ -146,31 +128,11 @@ struct Deposit {
 };
 
 Deposit read_deposit(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("cannot open '{}'", path));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) names.push_back(line);
-  auto col = [&](const char* n) {
-    for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == n) return int(k);
-    throw Error(fmt::format("'{}': the header needs columns x,y,z,r", path));
-  };
-  const int cx = col("x"), cy = col("y"), cz = col("z"), cr = col("r");
+  const auto t = io::CsvTable::read(path, {{"x"}, {"y"}, {"z"}, {"r", true, 1e-300, 1.0, "radius, m, > 0"}},
+                                    io::OtherColumns::ignore);
   Deposit d;
-  std::vector<double> v(names.size());
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    for (auto& value : v) {
-      std::string cell;
-      std::getline(ss, cell, ',');
-      value = std::stod(cell);
-    }
-    d.x.emplace_back(v[cx], v[cy], v[cz]);
-    d.r.push_back(v[cr]);
-  }
+  for (std::size_t i = 0; i < t.rows(); ++i) d.x.emplace_back(t.column("x")[i], t.column("y")[i], t.column("z")[i]);
+  d.r = t.column("r");
   return d;
 }
 
@@ -191,7 +153,9 @@ Deposit synthetic_deposit(const Domain& domain, const Vec3& axis, double rf, dou
 }
 
 int main(int argc, char** argv) try {
-  const Parameters p = parse(argc, argv);
+  bool help = false;
+  const Parameters p = parse(argc, argv, help);
+  if (help) return 0;
   const double rp = p.rp, rf = 10 * rp;
 
   // Step 2: the pore (DESIGN.md "The paper's scene") and its fiber on the y seam.
@@ -202,13 +166,19 @@ int main(int argc, char** argv) try {
   const Deposit deposit = p.deposit_file.empty()
                               ? synthetic_deposit(domain, axis, rf, rp, p.deposited)
                               : read_deposit(p.deposit_file);
+  // Before the gas solve: the trajectories' estimated time, about seconds_per_trajectory each
+  // on one core with the default tolerance (measured on the project's machine, README.md).
+  constexpr double seconds_per_trajectory = 0.006;  // κ_q = 0.14 on the grid gas: 1.9 s for 300
+  const double releases = double(p.ny) * p.nz * double(p.kappa.size());
+  io::confirm_cost("clog_capture", fmt::format("{:.3g} test-particle trajectories ({} x {} releases x {} kappa_q)",
+                                               releases, p.ny, p.nz, p.kappa.size()),
+                   releases * seconds_per_trajectory * (p.tolerance < 1e-6 ? 1e-6 / p.tolerance : 1.0), p.allow_long,
+                   "--allow-long", "or use a coarser --grid");
 
   // Step 3: the frozen gas and the drag closure. `--gas grid` (default): the clean pore's steady
   // flow solved by clog::fluid (uniform along z, so on a periodic slab two cells thick that the
   // sampler wraps z into) and read through coupling::GridGasSampler; `--gas potential`: the
   // analytic potential flow past the fiber row (slip on the fiber, no boundary layer).
-  if (p.gas != "grid" && p.gas != "potential")
-    throw Error(fmt::format("--gas = '{}' is not a gas (valid: grid, potential)", p.gas));
   const double h = p.grid_spacing_in_rp * rp;
   const Domain slab(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 2 * h), {false, true, true});
   std::unique_ptr<fluid::GasSolver> solved;

@@ -9,7 +9,7 @@ if(NOT TARGET clog::fluid)
 endif()
 
 add_executable(clog_cylinder_array cylinder_array.cpp)
-target_link_libraries(clog_cylinder_array PRIVATE clog::fluid)
+target_link_libraries(clog_cylinder_array PRIVATE clog::fluid clog::io)
 if(COMMAND clog_set_warnings)
   clog_set_warnings(clog_cylinder_array)
 endif()

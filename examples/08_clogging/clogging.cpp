@@ -29,7 +29,8 @@
 // Builds on: 01 (scene composition), 02 (contact), 03 (field methods), 04 (drag), 07 (gas).
 // Expected output and what is reduced relative to the paper: README.md beside this file.
 //
-// Run: build/bin/clog_clogging [--t-end 120] [--kappa-q 0.079] [--surface-energy 0.012]
+// Run: build/bin/clog_clogging --help   (every option with its range and default), or
+//      build/bin/clog_clogging [--t-end 120] [--kappa-q 0.079] [--surface-energy 0.012]
 //        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200]
 //        [--coulomb-method auto] [--coulomb-images open] [--max-substeps 10000] [--clog-window 10]
 //        [--frames 24] [--seed 1] [--output out/08_clogging] [--restart FILE] [--quiet]
@@ -40,7 +41,6 @@
 // =================================================================================================
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -108,76 +108,50 @@ struct Parameters {
 // -------------------------------------------------------------------------------------------------
 // Command line: every option is checked, and a bad one names the option, the value and the range.
 // -------------------------------------------------------------------------------------------------
-Parameters parse(int argc, char** argv) {
+Parameters parse(int argc, char** argv, bool& help) {
   Parameters p;
-  bool surface_energy_given = false;
-  for (int a = 1; a < argc; ++a) {
-    const std::string_view key = argv[a];
-    auto value = [&]() -> std::string_view {
-      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
-      return argv[++a];
-    };
-    auto number = [&](std::string_view s) {
-      double d = 0;
-      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-      if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(d))
-        throw Error(fmt::format("option {}: '{}' is not a finite number", key, s));
-      return d;
-    };
-    auto integer = [&](std::string_view s, double lo, double hi) {
-      const double d = number(s);
-      if (d != std::floor(d) || d < lo || d > hi)
-        throw Error(fmt::format("option {}: '{}' is out of range (valid: an integer in [{}, {}])", key, s, lo, hi));
-      return d;
-    };
-    if (key == "--t-end") p.t_end_tilde = number(value());
-    else if (key == "--kappa-q") p.kappa_q = number(value());
-    else if (key == "--surface-energy") p.surface_energy = number(value()), surface_energy_given = true;
-    else if (key == "--adhesion-parameter") p.adhesion = number(value());
-    else if (key == "--particle-radius") p.rp = 1e-6 * number(value());
-    else if (key == "--volume-fraction") p.volume_fraction = number(value());
-    else if (key == "--grid-spacing") p.grid_spacing_in_rp = number(value());
-    else if (key == "--fiber-x") p.fiber_x_in_rp = number(value());
-    else if (key == "--coulomb-refresh") p.coulomb_refresh = int(integer(value(), 1, 1e6));
-    else if (key == "--coulomb-method") p.coulomb_method = value();
-    else if (key == "--coulomb-images") p.coulomb_images = value();
-    else if (key == "--max-substeps") p.max_substeps = int(integer(value(), 1, 1e6));
-    else if (key == "--stepping") p.stepping = value();
-    else if (key == "--particle-step") p.particle_step_in_collision = integer(value(), 1, 1e5);
-    else if (key == "--fluid-step") p.fluid_step_tilde = number(value());
-    else if (key == "--collision-step") {
-      const std::string_view mode = value();
-      if (mode != "adaptive" && mode != "fixed")
-        throw Error(fmt::format("option --collision-step: '{}' is out of range (valid: adaptive or fixed)", mode));
-      p.adaptive_collision_step = mode == "adaptive";
-    }
-    else if (key == "--rest-speed") p.rest_speed_in_U0 = number(value());
-    else if (key == "--rest-force") p.rest_force_in_stokes = number(value());
-    else if (key == "--clog-window") p.clog_window_tilde = number(value());
-    else if (key == "--kernel-width") p.kernel_in_rp = number(value());
-    else if (key == "--one-way") p.two_way = false;
-    else if (key == "--explain-permeability") p.explain = true;
-    else if (key == "--checkpoint-every") p.checkpoint_minutes = number(value());
-    else if (key == "--overwrite") p.overwrite = true;
-    else if (key == "--snapshots") {
-      const std::string_view list = value();
-      for (std::size_t at = 0; at <= list.size();) {
-        const std::size_t end = std::min(list.find(',', at), list.size());
-        p.snapshots.push_back(int(integer(list.substr(at, end - at), 0, 1e6)));  // 0: the clean pore
-        at = end + 1;
-      }
-      std::sort(p.snapshots.begin(), p.snapshots.end());
-    }
-    else if (key == "--frames") p.frames = int(integer(value(), 1, 10000));
-    else if (key == "--seed") p.seed = std::uint64_t(integer(value(), 0, 9e15));
-    else if (key == "--output") p.output = value();
-    else if (key == "--restart") p.restart = value();
-    else if (key == "--quiet") p.quiet = true;
-    else throw Error(fmt::format("unknown option '{}' (options: see the header of clogging.cpp or README.md)", key));
-  }
-  require_in_range("--t-end", "t_end (in r_f/U0)", p.t_end_tilde, 1e-3, 1e4);
-  require_in_range("--kappa-q", "kappa_q", p.kappa_q, 0.0, 1.0);
-  require_in_range("--particle-radius", "particle radius (in um)", p.rp * 1e6, 0.5, 10.0);
+  io::CommandLine cli("clog_clogging", "The paper's clogging scene: charged adhesive particles carried by the gas "
+                                       "into the pore between two fibers (Chen, Liu & Li 2016, Figs. 2-9).");
+  cli.add("--t-end", p.t_end_tilde, "end time, in r_f / U0 (Fig. 2: 120)").range(1e-3, 1e4);
+  cli.add("--kappa-q", p.kappa_q, "charge parameter kappa_q of Eq. 13 (0: uncharged)").range(0.0, 1.0);
+  cli.add("--surface-energy", p.surface_energy, "surface energy gamma, J/m2").range(1e-4, 0.1);
+  cli.add("--adhesion-parameter", p.adhesion, "adhesion parameter Ad of Eq. 14, sets gamma (0: unset)");
+  double radius_um = p.rp * 1e6;
+  cli.add("--particle-radius", radius_um, "particle radius r_p, in um").range(0.5, 10.0);
+  cli.add("--volume-fraction", p.volume_fraction, "particle volume fraction at the inlet").range(1e-5, 0.05);
+  cli.add("--grid-spacing", p.grid_spacing_in_rp, "gas grid spacing h, in r_p (dividing 300, 30 and 40)").range(0.5, 5.0);
+  cli.add("--fiber-x", p.fiber_x_in_rp, "fiber axis x, in r_p").range(30.0, 270.0);
+  cli.add("--coulomb-refresh", p.coulomb_refresh, "Coulomb field every k particle steps").range(1, 1e6);
+  cli.add("--coulomb-method", p.coulomb_method, "slab method with --coulomb-images all").choices({"auto", "ewald", "pme"});
+  cli.add("--coulomb-images", p.coulomb_images, "images in the Coulomb sum (README)").choices({"open", "shell", "all"});
+  cli.add("--max-substeps", p.max_substeps, "cap on particle steps per fluid step").range(1, 1e6);
+  cli.add("--stepping", p.stepping, "per-particle rates, or the fully resolved reference").choices({"multi-rate", "single-rate"});
+  int particle_step = 0;
+  cli.add("--particle-step", particle_step, "particle step in collision steps (default: from drag and travel)").range(1, 1e5);
+  cli.add("--fluid-step", p.fluid_step_tilde, "fluid step in r_f / U0 (0: the gas's Courant limit)").range(0.0, 1.0);
+  std::string collision_step = "adaptive";
+  cli.add("--collision-step", collision_step, "collision step from the pairs' speeds, or fixed").choices({"adaptive", "fixed"});
+  cli.add("--rest-speed", p.rest_speed_in_U0, "multi-rate: a calm particle is slower than this, in U0").range(1e-8, 0.1);
+  cli.add("--rest-force", p.rest_force_in_stokes, "multi-rate: and carries less than this, in 6 pi mu r_p U0").range(1e-6, 10.0);
+  cli.add("--clog-window", p.clog_window_tilde, "clogged: nothing through the gap for this long, in r_f / U0").range(0.1, 1e4);
+  cli.add("--kernel-width", p.kernel_in_rp, "deposition kernel half-width, in r_p").range(1.0, 10.0);
+  cli.flag("--one-way", p.two_way, "the particles do not act on the gas", false);
+  cli.flag("--explain-permeability", p.explain, "print the k/k0 budget at the end");
+  cli.add("--checkpoint-every", p.checkpoint_minutes, "a checkpoint every so many minutes of wall time").range(0.1, 1e4);
+  cli.flag("--overwrite", p.overwrite, "replace another run's output folder");
+  cli.add("--snapshots", p.snapshots, "N_dep at which to save the deposit and the gas (0: the clean pore)").range(0, 1e6);
+  cli.add("--frames", p.frames, "ParaView frames over the run").range(1, 10000);
+  cli.add("--seed", p.seed, "seed of the inlet's random positions").range(0, 9e15);
+  cli.add("--output", p.output, "output folder").metavar("DIR");
+  cli.add("--restart", p.restart, "checkpoint to continue from").metavar("FILE");
+  cli.flag("--quiet", p.quiet, "no progress line");
+  help = !cli.parse(argc, argv);
+  if (help) return p;
+  p.rp = radius_um * 1e-6;
+  p.particle_step_in_collision = particle_step;
+  p.adaptive_collision_step = collision_step == "adaptive";
+  std::sort(p.snapshots.begin(), p.snapshots.end());
+  const bool surface_energy_given = cli.given("--surface-energy");
   if (p.adhesion != 0.0 && surface_energy_given)
     throw Error("options --adhesion-parameter and --surface-energy both set γ: give one of them");
   if (p.adhesion != 0.0) {  // the paper's cases are stated in Ad (docs/reproduction.md, "cases")
@@ -185,32 +159,17 @@ Parameters parse(int argc, char** argv) {
     p.surface_energy = analysis::surface_energy_for_adhesion_parameter(p.adhesion, p.rho_p, p.U0, p.rp);
   }
   require_in_range("--surface-energy", "surface energy (J/m2)", p.surface_energy, 1e-4, 0.1);
-  require_in_range("--volume-fraction", "inlet volume fraction", p.volume_fraction, 1e-5, 0.05);
-  require_in_range("--fiber-x", "fiber axis x (in r_p)", p.fiber_x_in_rp, 30.0, 270.0);
-  require_in_range("--clog-window", "clogging window (in r_f/U0)", p.clog_window_tilde, 0.1, 1e4);
-  require_in_range("--kernel-width", "deposition kernel half-width (in r_p)", p.kernel_in_rp, 1.0, 10.0);
-  require_in_range("--checkpoint-every", "checkpoint interval (wall minutes)", p.checkpoint_minutes, 0.1, 1e4);
   // h must divide X, Y, Z = 300, 30, 40 r_p and resolve r_f = 10 r_p by at least two cells.
   const double h = p.grid_spacing_in_rp;
   auto divides = [&](double length) { return std::abs(length / h - std::round(length / h)) < 1e-9; };
-  if (!(h >= 0.5 && h <= 5.0) || !divides(300) || !divides(30) || !divides(40))
+  if (!divides(300) || !divides(30) || !divides(40))
     throw_out_of_range("--grid-spacing", "gas grid spacing (in r_p)", h,
                        "in [0.5, 5] and dividing 300, 30 and 40, e.g. 1, 2, 2.5 or 5");
-  if (p.coulomb_method != "auto" && p.coulomb_method != "ewald" && p.coulomb_method != "pme")
-    throw Error(fmt::format("option --coulomb-method: '{}' is out of range (valid: auto, ewald or pme; the "
-                            "scene is periodic in y and z)", p.coulomb_method));
-  if (p.coulomb_images != "open" && p.coulomb_images != "shell" && p.coulomb_images != "all")
-    throw Error(fmt::format("option --coulomb-images: '{}' is out of range (valid: open, shell or all)",
-                            p.coulomb_images));
   if (p.coulomb_images != "all" && p.coulomb_method != "auto")
     throw Error(fmt::format("option --coulomb-method {} needs --coulomb-images all (open and shell are "
                             "direct image sums)", p.coulomb_method));
-  if (p.stepping != "multi-rate" && p.stepping != "single-rate")
-    throw Error(fmt::format("option --stepping: '{}' is out of range (valid: multi-rate or single-rate)", p.stepping));
   if (p.fluid_step_tilde != 0.0)
     require_in_range("--fluid-step", "fluid step (in r_f/U0; 0: the Courant limit)", p.fluid_step_tilde, 1e-4, 1.0);
-  require_in_range("--rest-speed", "rest speed (in U0)", p.rest_speed_in_U0, 1e-8, 0.1);
-  require_in_range("--rest-force", "rest force (in 6 pi mu r_p U0)", p.rest_force_in_stokes, 1e-6, 10.0);
   if (p.output.empty()) throw Error("option --output: the folder name is empty");
   return p;
 }
@@ -312,7 +271,9 @@ void claim_output_folder(const Parameters& p) {
 }
 
 int main(int argc, char** argv) try {
-  const Parameters par = parse(argc, argv);
+  bool help = false;
+  const Parameters par = parse(argc, argv, help);
+  if (help) return 0;
   claim_output_folder(par);  // before the first expensive step: a refused folder costs nothing
   const double rp = par.rp;
 

@@ -9,7 +9,7 @@ if(NOT TARGET clog::coupling)
 endif()
 
 add_executable(clog_fixed_bed fixed_bed.cpp)
-target_link_libraries(clog_fixed_bed PRIVATE clog::coupling)
+target_link_libraries(clog_fixed_bed PRIVATE clog::coupling clog::io)
 if(COMMAND clog_set_warnings)
   clog_set_warnings(clog_fixed_bed)
 endif()

@@ -26,7 +26,6 @@
 // =================================================================================================
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -40,6 +39,7 @@
 
 #include <clog/core.hpp>      // Domain, Simulation, clog::Error
 #include <clog/coupling.hpp>  // GasSolver, GridGasSampler, DragEffect, TwoWayCoupling
+#include <clog/io.hpp>        // CommandLine
 
 using namespace clog;
 
@@ -53,42 +53,16 @@ struct Options {
   double reynolds = 0.01;        // Re_p ≪ 1: the creeping regime of the paper and of HKL's F_0
 };
 
-double parse_number(std::string_view key, std::string_view s) {
-  double d = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-  if (ec != std::errc() || end != s.data() + s.size())
-    throw Error(fmt::format("clog_fixed_bed: option {} = '{}' is not a number", key, s));
-  return d;
-}
-
-Options parse(int argc, char** argv) {
+Options parse(int argc, char** argv, bool& help) {
   Options o;
-  bool solid_fraction_given = false;
-  for (int a = 1; a < argc; ++a) {
-    const std::string_view key = argv[a];
-    auto value = [&]() -> std::string_view {
-      if (a + 1 >= argc) throw Error(fmt::format("clog_fixed_bed: option {} needs a value", key));
-      return argv[++a];
-    };
-    if (key == "--closure") o.closure = value();
-    else if (key == "--solid-fraction") {
-      o.solid_fraction = parse_number(key, value());
-      solid_fraction_given = true;
-    } else if (key == "--reynolds") o.reynolds = parse_number(key, value());
-    else throw Error(fmt::format("clog_fixed_bed: unknown option '{}' (valid: --closure, --solid-fraction, --reynolds)", key));
-  }
-  if (!solid_fraction_given) throw Error("clog_fixed_bed: option --solid-fraction is required (valid: 0.01 <= S <= 0.6)");
+  io::CommandLine cli("clog_fixed_bed", "A fixed bed of spheres in a periodic box driven by a mean pressure gradient: "
+                                        "the coupling's drag against the closure's (Hill, Koch & Ladd's F).");
+  cli.add("--closure", o.closure, "drag closure").choices(drag::drag_closure_names());
   // 0.01 … 0.6: the range HKL's fits cover; the coupling clamps φ_f at 0.3 beyond it anyway.
-  if (!(o.solid_fraction >= 0.01 && o.solid_fraction <= 0.6))
-    throw Error(fmt::format("clog_fixed_bed: option --solid-fraction = {} is out of range (valid: 0.01 <= S <= 0.6)",
-                            o.solid_fraction));
+  cli.add("--solid-fraction", o.solid_fraction, "solid volume fraction S of the bed").range(0.01, 0.6).required();
   // Re_p up to 10: beyond it the gas's own inertia (off here) would matter in a real bed.
-  if (!(o.reynolds > 0.0 && o.reynolds <= 10.0))
-    throw Error(fmt::format("clog_fixed_bed: option --reynolds = {} is out of range (valid: 0 < R <= 10)", o.reynolds));
-  const auto names = drag::drag_closure_names();
-  if (std::find(names.begin(), names.end(), o.closure) == names.end())
-    throw Error(fmt::format("clog_fixed_bed: option --closure = '{}' is unknown (valid: {})", o.closure,
-                            fmt::join(names, ", ")));
+  cli.add("--reynolds", o.reynolds, "particle Reynolds number Re_p = rho_f U_s d_p / mu_f").range(0.0, 10.0).above(0.0);
+  help = !cli.parse(argc, argv);
   return o;
 }
 
@@ -174,7 +148,9 @@ int run(const Options& o) {
 }
 
 int main(int argc, char** argv) try {
-  return run(parse(argc, argv));
+  bool help = false;
+  const Options o = parse(argc, argv, help);
+  return help ? 0 : run(o);
 } catch (const std::exception& e) {
   std::fprintf(stderr, "error: %s\n", e.what());
   return 1;

@@ -25,6 +25,7 @@ std::vector<FiberImage> fiber_images(const Domain& domain, const VoronoiOptions&
   std::vector<FiberImage> images;
   for (const auto& f : o.fibers) {
     require_positive("voronoi_cell_volumes", "fiber radius", f.radius);
+    for (int k = 0; k < 3; ++k) require_finite("voronoi_cell_volumes", "fiber axis_point", f.axis_point[k]);
     const double len = f.axis_direction.norm();
     if (!(len > 0.0) || !std::isfinite(len))
       throw Error("voronoi_cell_volumes: fiber axis_direction must be finite and non-zero");
@@ -105,6 +106,20 @@ double volume_inside_fiber(voro::voronoicell& c, const Vec3& x, const FiberImage
   return double(inside) * h.prod();
 }
 
+// Two centres closer than 1e-9 mean spacings (voro++'s own tolerance is 1e-11 of them) have no
+// plane between them: their cells are degenerate (φ_L = inf). Sweep along x after sorting.
+void require_distinct_centres(const std::vector<Vec3>& y) {
+  constexpr double tolerance = 1e-9;
+  std::vector<std::size_t> order(y.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return y[a][0] < y[b][0]; });
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (std::size_t m = k + 1; m < order.size() && y[order[m]][0] - y[order[k]][0] < tolerance; ++m)
+      if ((y[order[m]] - y[order[k]]).norm() < tolerance)
+        throw Error(fmt::format("voronoi_cell_volumes: particles {} and {} have the same centre (valid: distinct "
+                                "centres)", std::min(order[k], order[m]), std::max(order[k], order[m])));
+}
+
 }  // namespace
 
 std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const Vec3> x,
@@ -128,6 +143,7 @@ std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const V
     f.radius /= s;
   }
   const Vec3 L = scaled.length();
+  std::vector<Vec3> wrapped(n);  // the centres as voro++ gets them
 
   // Blocks of ~5 particles (voro++'s recommendation), at least one per axis.
   const double per_block = std::cbrt(5.0);
@@ -147,8 +163,13 @@ std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const V
       if (radial(f, y).norm() < f.radius)
         throw Error(fmt::format("voronoi_cell_volumes: particle {} has its centre inside a fiber "
                                 "(valid: outside every fiber)", i));
+    if (!(2.0 * r[i] <= domain.length().minCoeff()))
+      throw Error(fmt::format("voronoi_cell_volumes: particle {} has radius {} m (valid: a diameter at most the "
+                              "box's shortest edge, {} m)", i, r[i], domain.length().minCoeff()));
+    wrapped[i] = y;
     con.put(int(i), y[0], y[1], y[2], r[i] / s);
   }
+  require_distinct_centres(wrapped);
 
   const double s3 = s * s * s;
   voro::c_loop_all loop(con);

@@ -101,6 +101,10 @@ CommandLine::Option& CommandLine::Option::choices(std::vector<std::string> words
   return *this;
 }
 
+CommandLine::Option& CommandLine::Option::choices(std::span<const std::string_view> words) {
+  return choices(std::vector<std::string>(words.begin(), words.end()));
+}
+
 CommandLine::Option& CommandLine::Option::required() {
   required_ = true;
   return *this;

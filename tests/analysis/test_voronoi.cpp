@@ -136,6 +136,18 @@ TEST_CASE("voronoi input errors name the parameter") {
                     Catch::Contains("inside a fiber"));
   CHECK_THROWS_WITH(volume_fraction_histogram(std::vector<double>{0.5}, 0.0),
                     Catch::Contains("bin_width = 0"));
+  // Issue 15, item 8: coincident centres gave phi_local = inf, a NaN fiber all-inf output, and a
+  // sphere larger than the box phi = 16.4, all without a word.
+  const std::vector<Vec3> twins{Vec3(2e-6, 5e-6, 5e-6), Vec3(7e-6, 5e-6, 5e-6), Vec3(2e-6, 5e-6, 5e-6)};
+  CHECK_THROWS_WITH(voronoi_cell_volumes(box, twins, std::vector<double>(3, 1e-6)),
+                    Catch::Contains("particles 0 and 2 have the same centre"));
+  VoronoiOptions nan_fiber;
+  nan_fiber.fibers.push_back({Vec3(std::nan(""), 0, 0), Vec3(0, 0, 1), 1e-6});
+  CHECK_THROWS_WITH(voronoi_cell_volumes(box, x, std::vector<double>{1e-6}, nan_fiber),
+                    Catch::Contains("fiber axis_point"));
+  CHECK_THROWS_WITH(voronoi_cell_volumes(box, x, std::vector<double>{6e-6}),
+                    Catch::Contains("particle 0 has radius 6e-06 m") && Catch::Contains("shortest edge"));
+  CHECK_NOTHROW(voronoi_cell_volumes(box, x, std::vector<double>{5e-6}));  // a diameter of one edge is valid
 }
 
 TEST_CASE("the histogram counts bins of 0.1 and the mean") {

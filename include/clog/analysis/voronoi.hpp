@@ -39,8 +39,9 @@ struct VoronoiOptions {
 ///   (midpoint rule on a fiber_quadrature³ grid over the cell's bounding box). W_i is then the gas
 ///   volume nearer (in the power distance) to particle i than to any other, on its side of the
 ///   fiber. Space behind a fiber that no particle faces belongs to no cell.
-/// clog::Error when sizes differ, a radius is not positive, a centre lies outside the box along an
-/// open axis or inside a fiber, or a fiber is invalid.
+/// clog::Error when sizes differ, a radius is not positive or exceeds half the box's shortest
+/// edge, two centres coincide, a centre lies outside the box along an open axis or inside a
+/// fiber, or a fiber is invalid (non-finite, radius not positive, oblique to a periodic axis).
 std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const Vec3> position,
                                          std::span<const double> radius,
                                          const VoronoiOptions& options = {});

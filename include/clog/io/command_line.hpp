@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <span>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -43,10 +44,12 @@ class CommandLine {
    public:
     /// Valid values lo <= v <= hi (numeric options; each value of a multi-value option).
     Option& range(double lo, double hi);
-    /// Valid values v > lo (and v <= the upper end of range(), if set): e.g. a positive length.
+    /// Valid values v > lo (keeping the upper end of an earlier range()): e.g. a positive length,
+    /// or range(0, 1).above(0) for (0, 1].
     Option& above(double lo);
     /// Valid values are exactly these words (text options).
     Option& choices(std::vector<std::string> words);
+    Option& choices(std::span<const std::string_view> words);
     /// parse() refuses a command line without this option.
     Option& required();
     /// The placeholder of the value(s) in --help, e.g. "FILE" or "LX LY LZ".
