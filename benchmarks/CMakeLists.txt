@@ -5,7 +5,7 @@
 # run time).
 function(clog_add_benchmark name source library)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${library})
+  target_link_libraries(${name} PRIVATE ${library} clog::io)  # clog::io: the shared command line
   target_compile_definitions(${name} PRIVATE CLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   clog_set_warnings(${name})
 endfunction()
@@ -20,7 +20,7 @@ clog_add_benchmark(clog_bench_contact contact_cake.cpp clog::contact)
 clog_add_benchmark(clog_bench_restitution restitution_accuracy.cpp clog::contact)
 
 # Electrostatic field methods: time against N (direct sum, PME) and the price of accuracy (Ewald,
-# PME against a 1e-13 Ewald reference); run by benchmarks/run_field.sh.
+# PME against a 1e-12 Ewald reference); run by benchmarks/run_field.sh.
 clog_add_benchmark(clog_bench_field field_methods.cpp clog::electrostatics)
 
 # Analysis: capture efficiency against ARKODE tolerance (η error and wall time, 300 test

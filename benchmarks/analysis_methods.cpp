@@ -55,15 +55,13 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  constexpr const char* synopsis = " [--out DIR] [--repeat K] [--wait-idle S] [--skip-capture]";
-  clog::bench::parse_options(argc, argv, synopsis, [&](const std::string& a, const auto& value) {
-    if (a == "--out") o.out = value();
-    else if (a == "--repeat") o.repeat = std::stoi(value());
-    else if (a == "--wait-idle") o.wait_idle = std::stoi(value());
-    else if (a == "--skip-capture") o.capture = false;
-    else return false;
-    return true;
-  });
+  clog::io::CommandLine cli("clog_bench_analysis", "Capture efficiency against the ARKODE tolerance, and the Voronoi "
+                                                   "local volume fraction against N (CSV and plot data).");
+  cli.add("--out", o.out, "output folder").metavar("DIR");
+  cli.add("--repeat", o.repeat, "repetitions of each timing (the median is kept)").range(1, 1000);
+  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
+  cli.flag("--skip-capture", o.capture, "leave out the capture-efficiency sweep", false);
+  clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }
 

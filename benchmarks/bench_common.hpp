@@ -1,7 +1,7 @@
 /// @file
 /// Helpers shared by the benchmark programs (neighbor_build.cpp, contact_cake.cpp,
 /// restitution_accuracy.cpp): the machine/commit description of the CSV headers, waiting for
-/// idle CPUs, medians, command-line parsing. Header-only; CLOG_SOURCE_DIR (set in benchmarks/CMakeLists.txt) names the
+/// idle CPUs, medians, the command line (parse_or_exit). Header-only; CLOG_SOURCE_DIR (set in benchmarks/CMakeLists.txt) names the
 /// source tree whose commit is reported.
 #pragma once
 
@@ -21,29 +21,22 @@
 
 #include <omp.h>
 
+#include <clog/io/command_line.hpp>
+
 #ifndef CLOG_SOURCE_DIR
 #define CLOG_SOURCE_DIR "."
 #endif
 
 namespace clog::bench {
 
-/// Reads the command line: option(name, value) for each argument, value() taking the next one;
-/// -h/--help prints "usage: argv[0]<synopsis>" and exits 0, an unknown option (option returns
-/// false) or a missing value prints it to stderr and exits 2.
-template <class F>
-void parse_options(int argc, char** argv, const char* synopsis, F&& option) {
-  const auto usage = [&](int rc) {
-    std::cerr << "usage: " << argv[0] << synopsis << "\n";
-    std::exit(rc);
-  };
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    const auto value = [&]() -> std::string {
-      if (k + 1 >= argc) usage(2);
-      return argv[++k];
-    };
-    if (a == "-h" || a == "--help") usage(0);
-    if (!option(a, value)) usage(2);
+/// Parses the command line with `cli` (clog::io::CommandLine, shared with every tool): --help
+/// prints the options and exits 0; a bad option prints "error: …" and exits 2.
+inline void parse_or_exit(clog::io::CommandLine& cli, int argc, char** argv) {
+  try {
+    if (!cli.parse(argc, argv)) std::exit(0);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    std::exit(2);
   }
 }
 

@@ -79,41 +79,29 @@ struct Options {
   std::vector<std::size_t> sizes = {10'000, 100'000};
   std::string out = ".";
   std::vector<int> threads = {1, 2};
-  long steps = 0;   // 0: automatic (2e6 particle-steps at least, 100 steps at least)
-  long warmup = 0;  // 0: automatic (steps / 5)
+  int steps = 0;   // 0: automatic (2e6 particle-steps at least, 100 steps at least)
+  int warmup = 0;  // 0: automatic (steps / 5)
   int wait_idle = 0;
   std::string write_data;
   bool data_only = false;
 };
 
-std::vector<long> parse_list(const std::string& s) {
-  std::vector<long> v;
-  std::stringstream ss(s);
-  for (std::string t; std::getline(ss, t, ',');) v.push_back(std::lround(std::stod(t)));
-  return v;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  constexpr const char* synopsis =
-      " [--n 10000,100000] [--out DIR] [--threads 1,2] [--steps S] [--warmup W]"
-      " [--wait-idle S] [--write-data FILE] [--data-only]";
-  clog::bench::parse_options(argc, argv, synopsis, [&](const std::string& a, const auto& value) {
-    if (a == "--n") {
-      o.sizes.clear();
-      for (long n : parse_list(value())) o.sizes.push_back(static_cast<std::size_t>(n));
-    } else if (a == "--out") o.out = value();
-    else if (a == "--steps") o.steps = std::stol(value());
-    else if (a == "--warmup") o.warmup = std::stol(value());
-    else if (a == "--wait-idle") o.wait_idle = std::stoi(value());
-    else if (a == "--write-data") o.write_data = value();
-    else if (a == "--data-only") o.data_only = true;
-    else if (a == "--threads") {
-      o.threads.clear();
-      for (long t : parse_list(value())) o.threads.push_back(static_cast<int>(t));
-    } else return false;
-    return true;
-  });
+  clog::io::CommandLine cli("clog_bench_contact", "The contact effect in a dense adhesive cake: particle-steps per "
+                                                  "second against N and threads (compared with LAMMPS by run_contact.sh).");
+  std::vector<double> sizes(o.sizes.begin(), o.sizes.end());
+  cli.add("--n", sizes, "cake sizes (particles)").range(8, 1e8);
+  cli.add("--out", o.out, "output folder").metavar("DIR");
+  cli.add("--threads", o.threads, "thread counts").range(1, 1024);
+  cli.add("--steps", o.steps, "timed steps (0: at least 2e6 particle-steps and 100 steps)").range(0, 1e9);
+  cli.add("--warmup", o.warmup, "untimed steps first (0: steps / 5)").range(0, 1e9);
+  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
+  cli.add("--write-data", o.write_data, "write the cake as a LAMMPS data file ({n}: the size)").metavar("FILE");
+  cli.flag("--data-only", o.data_only, "only write the data files, time nothing");
+  clog::bench::parse_or_exit(cli, argc, argv);
+  o.sizes.clear();
+  for (double n : sizes) o.sizes.push_back(static_cast<std::size_t>(n));
   return o;
 }
 

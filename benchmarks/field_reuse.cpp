@@ -71,15 +71,13 @@ double sampled_error(const std::vector<Vec3>& x, const std::vector<double>& q, c
 
 int main(int argc, char** argv) {
   Options o;
-  clog::bench::parse_options(argc, argv, " [--out DIR] [--n-static N] [--n-mobile N] [--evaluations K]",
-                             [&](const std::string& a, const auto& value) {
-                               if (a == "--out") o.out = value();
-                               else if (a == "--n-static") o.n_static = std::stoul(value());
-                               else if (a == "--n-mobile") o.n_mobile = std::stoul(value());
-                               else if (a == "--evaluations") o.evaluations = std::stoi(value());
-                               else return false;
-                               return true;
-                             });
+  clog::io::CommandLine cli("clog_bench_field_reuse", "Reuse of work while the deposited cake barely moves "
+                                                      "(StaticCakeField, FMM tree reuse).");
+  cli.add("--out", o.out, "output folder").metavar("DIR");
+  cli.add("--n-static", o.n_static, "resting charges").range(1, 1e8);
+  cli.add("--n-mobile", o.n_mobile, "moving charges").range(1, 1e8);
+  cli.add("--evaluations", o.evaluations, "field evaluations per scenario").range(1, 100000);
+  clog::bench::parse_or_exit(cli, argc, argv);
   omp_set_num_threads(1);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -90,14 +90,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::vector<double> parse_list(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) v.push_back(std::stod(item));
-  return v;
-}
-
 struct Options {
   std::string out = ".";
   std::vector<double> spacings{2, 1, 0.5};
@@ -114,27 +106,22 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  constexpr const char* synopsis =
-      " [--out DIR] [--spacings LIST] [--threads LIST] [--steps N] [--warmup N] [--max-seconds S]"
-      " [--pressure-repeats N] [--cylinder-n LIST] [--no-pore] [--no-cylinder] [--steady]"
-      " [--steady-spacings LIST] [--wait-idle S]";
-  clog::bench::parse_options(argc, argv, synopsis, [&](const std::string& a, const auto& value) {
-    if (a == "--out") o.out = value();
-    else if (a == "--spacings") o.spacings = parse_list(value());
-    else if (a == "--threads") o.threads = parse_list(value());
-    else if (a == "--steps") o.steps = std::max(1, std::stoi(value()));
-    else if (a == "--warmup") o.warmup = std::max(0, std::stoi(value()));
-    else if (a == "--max-seconds") o.max_seconds = std::stod(value());
-    else if (a == "--pressure-repeats") o.pressure_repeats = std::max(1, std::stoi(value()));
-    else if (a == "--cylinder-n") o.cylinder_n = parse_list(value());
-    else if (a == "--no-pore") o.pore = false;
-    else if (a == "--no-cylinder") o.cylinder = false;
-    else if (a == "--steady") o.steady = true;
-    else if (a == "--steady-spacings") o.steady_spacings = parse_list(value());
-    else if (a == "--wait-idle") o.wait_idle = std::stoi(value());
-    else return false;
-    return true;
-  });
+  clog::io::CommandLine cli("clog_bench_fluid", "The gas solver: a step of the paper's pore against the grid spacing "
+                                                "and threads, the pressure solve, the cylinder array against resolution.");
+  cli.add("--out", o.out, "output folder").metavar("DIR");
+  cli.add("--spacings", o.spacings, "grid spacings, in r_p").range(0.25, 10);
+  cli.add("--threads", o.threads, "thread counts").range(1, 1024);
+  cli.add("--steps", o.steps, "timed steps").range(1, 100000);
+  cli.add("--warmup", o.warmup, "untimed steps first").range(0, 100000);
+  cli.add("--max-seconds", o.max_seconds, "skip a spacing once one run takes longer than this").range(0.0, 86400).above(0.0);
+  cli.add("--pressure-repeats", o.pressure_repeats, "repetitions of the pressure-solve timing").range(1, 1000);
+  cli.add("--cylinder-n", o.cylinder_n, "cells per diameter of the cylinder array").range(4, 256);
+  cli.flag("--no-pore", o.pore, "leave out the pore", false);
+  cli.flag("--no-cylinder", o.cylinder, "leave out the cylinder array", false);
+  cli.flag("--steady", o.steady, "also time the steady state of the clean pore");
+  cli.add("--steady-spacings", o.steady_spacings, "grid spacings of --steady, in r_p").range(0.25, 10);
+  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
+  clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }
 

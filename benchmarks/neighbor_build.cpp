@@ -72,22 +72,18 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  constexpr const char* synopsis =
-      " [--max-n N] [--min-n N] [--out DIR] [--reps R] [--threads 1,2]"
-      " [--wait-idle S]";
-  clog::bench::parse_options(argc, argv, synopsis, [&](const std::string& a, const auto& value) {
-    if (a == "--max-n") o.max_n = static_cast<std::size_t>(std::stod(value()));
-    else if (a == "--min-n") o.min_n = static_cast<std::size_t>(std::stod(value()));
-    else if (a == "--out") o.out = value();
-    else if (a == "--reps") o.reps = std::stoi(value());
-    else if (a == "--wait-idle") o.wait_idle = std::stoi(value());
-    else if (a == "--threads") {
-      o.threads.clear();
-      std::stringstream ss(value());
-      for (std::string t; std::getline(ss, t, ',');) o.threads.push_back(std::stoi(t));
-    } else return false;
-    return true;
-  });
+  clog::io::CommandLine cli("clog_bench_neighbors", "Neighbour-list build and pair traversal against N and threads "
+                                                    "(compared with LAMMPS by run_neighbors.sh).");
+  double max_n = double(o.max_n), min_n = double(o.min_n);
+  cli.add("--max-n", max_n, "largest number of particles").range(0, 1e9);
+  cli.add("--min-n", min_n, "smallest number of particles").range(0, 1e9);
+  cli.add("--out", o.out, "output folder").metavar("DIR");
+  cli.add("--reps", o.reps, "repetitions (0: automatic, more for small N)").range(0, 100000);
+  cli.add("--threads", o.threads, "thread counts").range(1, 1024);
+  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
+  clog::bench::parse_or_exit(cli, argc, argv);
+  o.max_n = static_cast<std::size_t>(max_n);
+  o.min_n = static_cast<std::size_t>(min_n);
   return o;
 }
 

@@ -47,14 +47,11 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  constexpr const char* synopsis =
-      " [--out DIR] [--wait-idle S]";
-  clog::bench::parse_options(argc, argv, synopsis, [&](const std::string& a, const auto& value) {
-    if (a == "--out") o.out = value();
-    else if (a == "--wait-idle") o.wait_idle = std::stoi(value());
-    else return false;
-    return true;
-  });
+  clog::io::CommandLine cli("clog_bench_restitution", "Accuracy of the effective restitution against the time step, "
+                                                      "and its cost in wall time.");
+  cli.add("--out", o.out, "output folder").metavar("DIR");
+  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
+  clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }
 

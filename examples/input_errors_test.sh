@@ -36,6 +36,14 @@ for tool in clog_frozen_capture clog_collision clog_field clog_drag clog_voronoi
   refuse "unknown option '--no-such-option'" "$tool" --no-such-option
 done
 
+# The benchmarks, where they are built, read the same command line.
+for bench in "$bin"/clog_bench_*; do
+  [[ -x $bench ]] || continue
+  "$bench" --help > out.txt 2> err.txt || fail "$(basename "$bench") --help exited non-zero"
+  "$bench" --no-such-option > out.txt 2> err.txt && fail "$(basename "$bench") accepted an unknown option"
+  grep -qF "unknown option '--no-such-option'" err.txt || fail "$(basename "$bench"): no clear message for an unknown option"
+done
+
 # --- clog_field: CSV cells, columns, finiteness, ranges, accuracy, cost --------------------------
 printf 'x,y,z,q\n0,0,0,1e-15\n1e-6,0,0,-1e-15\n' > ok.csv
 printf ' x , y ,z,q\r\n0,0,0,1e-15\r\n1e-6,0,0,-1e-15\r\n' > crlf.csv
