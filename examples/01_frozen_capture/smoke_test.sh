@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Smoke test of clog_frozen_capture, run by ctest (examples/01_frozen_capture/CMakeLists.txt): a
+# run to t~ = 2, and a run to t~ = 1 restarted from its checkpoint to t~ = 2 in its own folder,
+# must give the same series and the same final checkpoint, byte for byte (about 20 s).
+#   bash smoke_test.sh <path to clog_frozen_capture> <scratch dir>
+set -euo pipefail
+exe=$1
+dir=$2
+rm -rf "$dir" && mkdir -p "$dir"
+# The output interval is t_end / frames: one frame per unit of t~ in every run.
+common=(--quiet --grid-spacing 2 --seed 3)
+"$exe" "${common[@]}" --t-end 2 --frames 2 --output "$dir/straight" > "$dir/straight.log" 2>&1
+"$exe" "${common[@]}" --t-end 1 --frames 1 --output "$dir/restarted" > "$dir/first.log" 2>&1
+"$exe" "${common[@]}" --t-end 2 --frames 2 --output "$dir/restarted" --restart "$dir/restarted/final.ckpt" \
+  > "$dir/second.log" 2>&1
+rows=$(grep -vc '^#' "$dir/straight/series.csv")
+(( rows > 3 )) || { echo "FAIL: the straight run's series has only $rows lines"; exit 1; }
+cmp "$dir/straight/series.csv" "$dir/restarted/series.csv" ||
+  { echo "FAIL: the restarted series differs:"; diff "$dir/straight/series.csv" "$dir/restarted/series.csv" | head; exit 1; }
+cmp "$dir/straight/final.ckpt" "$dir/restarted/final.ckpt" || { echo "FAIL: the final checkpoints differ"; exit 1; }
+echo "clog_frozen_capture smoke test passed ($rows series lines, restart bit-identical)"
