@@ -1,6 +1,7 @@
 clog_add_module(contact
   SOURCES
     contact_effect.cpp
+    contact_laws.cpp
     contact_model.cpp
     impact.cpp
     jkr.cpp

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "clog/contact/dmt.hpp"
 #include "clog/contact/jkr.hpp"
 #include "clog/core/error.hpp"
 #include "clog/core/neighbor_list.hpp"
@@ -34,17 +35,27 @@ ContactEffect::ContactEffect(const ContactParams& params) : params_(params) {
   require_positive("ContactEffect", "max_impact_speed", params.max_impact_speed);
   if (!(params.safety_factor >= 1.0))
     throw_out_of_range("ContactEffect", "safety_factor", params.safety_factor, ">= 1");
+  params.laws.validate("ContactEffect: laws");
+}
+
+std::string ContactEffect::name() const {
+  switch (params_.laws.normal) {
+    case NormalModel::hertz: return "contact (Hertz)";
+    case NormalModel::dmt: return "contact (DMT)";
+    case NormalModel::jkr: break;
+  }
+  return "contact (JKR)";
 }
 
 namespace {
 
-// Collision time of one pair of bodies meeting at `speed`: the Hertz duration, the JKR
-// small-oscillation period and the time to cross the neck's range, whichever is shortest
-// (ContactEffect::collision_time).
-double pair_collision_time(const ContactConstants& c, double speed) {
+// Collision time of one pair of bodies meeting at `speed`: the Hertz duration and, with adhesion,
+// the small-oscillation period at the zero-load point and the time to cross the adhesive range,
+// whichever is shortest (ContactEffect::collision_time).
+double pair_collision_time(const ContactConstants& c, NormalModel model, double speed) {
   // Hertz impact duration (Johnson 1985, Eq. 11.24, with F = (4/3) E* √R δ^{3/2}).
   double t = 2.868 * std::pow(c.mass * c.mass / (c.radius * c.modulus * c.modulus * speed), 0.2);
-  if (c.pull_off_force > 0.0) {
+  if (model == NormalModel::jkr && c.pull_off_force > 0.0) {
     // Stiffness of the JKR contact at equilibrium (â = 1): dF/dδ = 1.8 F_C / (6^{1/3} δ_C).
     const double k = 1.8 * c.pull_off_force / (cbrt6 * c.critical_overlap);
     t = std::min(t, 2.0 * pi * std::sqrt(c.mass / k));
@@ -52,6 +63,13 @@ double pair_collision_time(const ContactConstants& c, double speed) {
     // at touch and by (5/9) F_C at break, and the step that straddles a jump errs by about
     // F·v·Δt in energy, against the work of separation ~0.46 F_C δ_C.
     t = std::min(t, c.critical_overlap / speed);
+  } else if (model == NormalModel::dmt && c.pull_off_force > 0.0) {
+    // DMT (dmt.hpp): zero load at δ_0, where Hertz's force equals F_C; stiffness there 2 E* √(R δ_0).
+    const double delta_0 = dmt_equilibrium_overlap(c.pull_off_force, c.radius, c.modulus);
+    t = std::min(t, 2.0 * pi * std::sqrt(c.mass / dmt_contact_stiffness(delta_0, c.radius, c.modulus)));
+    // The force jumps by F_C at touch and at break; the adhesive well holds 0.6 F_C δ_0
+    // (∫_0^{δ_0} (F_C − K δ^{3/2}) dδ), so δ_0 must be resolved at the fastest speed, as δ_C for JKR.
+    t = std::min(t, delta_0 / speed);
   }
   return t;
 }
@@ -64,7 +82,8 @@ double ContactEffect::collision_time(double radius, double density) const {
   for (bool wall : {false, true}) {
     const PairProperties p = wall ? combine(params_.particles, radius, mass, params_.walls, infinite, infinite)
                                   : combine(params_.particles, radius, mass, params_.particles, radius, mass);
-    t = std::min(t, pair_collision_time(contact_constants(p, params_.laws), params_.max_impact_speed));
+    t = std::min(t, pair_collision_time(contact_constants(p, params_.laws), params_.laws.normal,
+                                        params_.max_impact_speed));
   }
   return t;
 }
@@ -95,7 +114,7 @@ std::optional<double> ContactEffect::collision_step(const StepContext& context, 
       pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), params_.laws);
       constants_ready_[k] = 1;
     }
-    t = std::min(t, pair_collision_time(pair_constants_[k], std::max(speed, floor_speed)));
+    t = std::min(t, pair_collision_time(pair_constants_[k], params_.laws.normal, std::max(speed, floor_speed)));
   }
   for (std::uint32_t i : set->members)
     for (const auto& wall : context.walls) {
@@ -104,7 +123,7 @@ std::optional<double> ContactEffect::collision_step(const StepContext& context, 
       if (p.distance - r[i] > 2.0 * speed * context.dt + 0.02 * r[i]) continue;
       const ContactConstants c =
           contact_constants(combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), params_.laws);
-      t = std::min(t, pair_collision_time(c, std::max(speed, floor_speed)));
+      t = std::min(t, pair_collision_time(c, params_.laws.normal, std::max(speed, floor_speed)));
     }
   if (!std::isfinite(t)) return std::nullopt;
   return t / params_.safety_factor;
@@ -189,7 +208,9 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
 
   // One pair of the list (slot k, i < j in list order): its force and torques, or nothing when it
   // neither touches nor holds a neck. Returns whether the pair is in contact.
-  auto pair_force = [&](std::size_t i, std::uint32_t j, std::uint32_t k, ContactResult& res) {
+  // `model` is std::integral_constant<NormalModel, N>: the normal model is chosen once, outside
+  // the pair loops (with_normal_model below), and evaluate_contact<N> has no branch on it.
+  auto pair_force = [&](auto model, std::size_t i, std::uint32_t j, std::uint32_t k, ContactResult& res) {
     const Vec3 d = context.domain.displacement(x[i], x[j]);
     const double touch = r[i] + r[j];
     // The common case: apart and not attached; decided without a square root.
@@ -210,7 +231,7 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     }
     active_[k] = 1;
     const ContactKinematics kin{d / distance, overlap, v[i] - v[j], w[i], w[j], r[i], r[j]};
-    res = evaluate_contact(c, laws, kin, pair_state_[k], dt);
+    res = evaluate_contact<decltype(model)::value>(c, laws, kin, pair_state_[k], dt);
     return true;
   };
 
@@ -263,43 +284,47 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     // others hold still).
     refresh_member_pairs(*set, list, particles);
     const std::size_t pairs = member_pairs_.size();
-    accumulate(thread_count(pairs, parallel_pair_threshold), false, set->members,
-               [&](int t, int nthreads, Vec3* force, Vec3* torque) {
-                 std::size_t contacts = 0;
-                 ContactResult res;
-                 for (std::size_t q = pairs * t / nthreads, end = pairs * (t + 1) / nthreads; q < end; ++q) {
-                   const auto [i, k] = member_pairs_[q];
-                   const std::uint32_t j = neighbors[k];
-                   if (!pair_force(i, j, k, res)) continue;
-                   ++contacts;
-                   if (set->member[i]) {
-                     force[i] += res.force;
-                     torque[i] += res.torque_i;
+    with_normal_model(laws.normal, [&](auto model) {
+      accumulate(thread_count(pairs, parallel_pair_threshold), false, set->members,
+                 [&](int t, int nthreads, Vec3* force, Vec3* torque) {
+                   std::size_t contacts = 0;
+                   ContactResult res;
+                   for (std::size_t q = pairs * t / nthreads, end = pairs * (t + 1) / nthreads; q < end; ++q) {
+                     const auto [i, k] = member_pairs_[q];
+                     const std::uint32_t j = neighbors[k];
+                     if (!pair_force(model, i, j, k, res)) continue;
+                     ++contacts;
+                     if (set->member[i]) {
+                       force[i] += res.force;
+                       torque[i] += res.torque_i;
+                     }
+                     if (set->member[j]) {
+                       force[j] -= res.force;
+                       torque[j] += res.torque_j;
+                     }
                    }
-                   if (set->member[j]) {
-                     force[j] -= res.force;
-                     torque[j] += res.torque_j;
-                   }
-                 }
-                 return contacts;
-               });
+                   return contacts;
+                 });
+    });
   } else {
     // Every pair, in contiguous chunks of i per thread: the force arrays of neighbouring threads
     // overlap little.
-    accumulate(thread_count(n, parallel_threshold), true, {}, [&](int t, int nthreads, Vec3* force, Vec3* torque) {
-      std::size_t contacts = 0;
-      ContactResult res;
-      for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i)
-        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-          const std::uint32_t j = neighbors[k];
-          if (!pair_force(i, j, k, res)) continue;
-          ++contacts;
-          force[i] += res.force;
-          force[j] -= res.force;
-          torque[i] += res.torque_i;
-          torque[j] += res.torque_j;
-        }
-      return contacts;
+    with_normal_model(laws.normal, [&](auto model) {
+      accumulate(thread_count(n, parallel_threshold), true, {}, [&](int t, int nthreads, Vec3* force, Vec3* torque) {
+        std::size_t contacts = 0;
+        ContactResult res;
+        for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i)
+          for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const std::uint32_t j = neighbors[k];
+            if (!pair_force(model, i, j, k, res)) continue;
+            ++contacts;
+            force[i] += res.force;
+            force[j] -= res.force;
+            torque[i] += res.torque_i;
+            torque[j] += res.torque_j;
+          }
+        return contacts;
+      });
     });
   }
 

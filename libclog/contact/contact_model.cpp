@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "clog/contact/damping.hpp"
+#include "clog/contact/dmt.hpp"
 #include "clog/contact/jkr.hpp"
 
 namespace clog::contact {
@@ -13,11 +14,15 @@ ContactConstants contact_constants(const PairProperties& p, const ContactLaws& l
   c.mass = p.mass;
   c.modulus = p.elastic_modulus;
   c.shear_modulus = p.shear_modulus;
-  const bool adhesive = laws.adhesion && p.surface_energy > 0.0;
-  c.pull_off_force = adhesive ? pull_off_force(p.surface_energy, p.radius) : 0.0;
-  c.a0 = adhesive ? equilibrium_contact_radius(p.surface_energy, p.radius, p.elastic_modulus) : 0.0;
-  c.critical_overlap = adhesive ? critical_overlap(c.a0, p.radius) : 0.0;
-  c.alpha = laws.damping ? damping_ratio_from_restitution(p.restitution) : 0.0;
+  // JKR has a neck (a_0, δ_C); DMT only its pull-off force; Hertz neither.
+  const bool jkr = laws.normal == NormalModel::jkr && p.surface_energy > 0.0;
+  const bool dmt = laws.normal == NormalModel::dmt && p.surface_energy > 0.0;
+  c.pull_off_force = jkr   ? pull_off_force(p.surface_energy, p.radius)
+                     : dmt ? dmt_pull_off_force(p.surface_energy, p.radius)
+                           : 0.0;
+  c.a0 = jkr ? equilibrium_contact_radius(p.surface_energy, p.radius, p.elastic_modulus) : 0.0;
+  c.critical_overlap = jkr ? critical_overlap(c.a0, p.radius) : 0.0;
+  c.alpha = laws.damping == DampingModel::restitution ? damping_ratio_from_restitution(p.restitution) : 0.0;
   c.damping_scale = normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(c.a0, c.modulus));
   c.friction = p.friction;
   c.rolling_limit = p.rolling_angle * p.radius;
@@ -40,25 +45,27 @@ Vec3 rotate_into_plane(const Vec3& spring, const Vec3& n) {
 
 }  // namespace
 
+template <NormalModel N>
 ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& laws,
                                const ContactKinematics& k, ContactState& state, double dt) {
   ContactResult out;
   const Vec3& n = k.normal;
 
-  // --- normal: JKR (Eq. 6) or Hertz, with the contact radius a ---
-  // s = â^{1/2} serves F_ne = 4 F_C â (â² − s), η_N = damping_scale·s and the rolling stiffness
-  // 4 F_C â s: one square root instead of three.
+  // --- normal: JKR (Eq. 6; Hertz when γ = 0), Hertz or DMT, with the contact radius a ---
+  // JKR: s = â^{1/2} serves F_ne = 4 F_C â (â² − s), η_N = damping_scale·s and the rolling
+  // stiffness 4 F_C â s: one square root instead of three.
   double a, F_ne, a_hat = 1.0, root = 1.0, eta_N;
-  if (c.pull_off_force > 0.0) {
+  if (N == NormalModel::jkr && c.pull_off_force > 0.0) {
     root = contact_radius_root(k.overlap / c.critical_overlap, state.contact_radius_root);
     state.contact_radius_root = root;
     a_hat = root * root;
     a = a_hat * c.a0;
     F_ne = 4.0 * c.pull_off_force * a_hat * (a_hat * a_hat - root);
     eta_N = c.damping_scale * root;
-  } else {
+  } else {  // Hertz (Johnson 1985, Ch. 4) or DMT (dmt.hpp): Hertz's a and k_N
     a = hertz_contact_radius(k.overlap, c.radius);
-    F_ne = hertz_normal_force(a, c.radius, c.modulus);
+    F_ne = N == NormalModel::dmt ? dmt_normal_force(a, c.radius, c.modulus, c.pull_off_force)
+                                 : hertz_normal_force(a, c.radius, c.modulus);
     eta_N = c.alpha > 0.0 ? normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(a, c.modulus)) : 0.0;
   }
   out.elastic_normal_force = F_ne;
@@ -75,7 +82,7 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
   const double eta_T = eta_N;
 
   // --- sliding (Eq. 7, first line) ---
-  if (laws.sliding) {
+  if (laws.tangential == TangentialModel::mindlin) {
     // Velocity of i's surface relative to j's at the contact point, tangential part.
     const Vec3 v_c = k.relative_velocity - (k.lever_i * k.omega_i + k.lever_j * k.omega_j).cross(n);
     const Vec3 v_s = v_c - v_c.dot(n) * n;
@@ -93,7 +100,7 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
   }
 
   // --- twisting (Eq. 7, second line): k_Q = k_T a²/2, η_Q = η_T a²/2, limit 3π a F_S,crit/16 ---
-  if (laws.twisting) {
+  if (laws.twisting == TwistingModel::marshall) {
     const double Omega_T = (k.omega_i - k.omega_j).dot(n);
     state.twisting += Omega_T * dt;
     const double k_Q = 0.5 * k_T * a * a, eta_Q = 0.5 * eta_T * a * a;
@@ -108,7 +115,8 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
   }
 
   // --- rolling (Eq. 7, third line): M_R = 4 F_C â^{3/2} (n × ξ_R), |ξ_R| <= θ_crit R (Eq. 8) ---
-  if (laws.rolling && c.pull_off_force > 0.0) {
+  // JKR only (contact_laws.hpp); with γ = 0 there is no neck and no rolling torque.
+  if (N == NormalModel::jkr && laws.rolling == RollingModel::marshall && c.pull_off_force > 0.0) {
     // Rolling velocity v_L = −R (Ω_i − Ω_j) × n (Marshall 2009 Eq. 24, equal-curvature form).
     const Vec3 v_L = -c.radius * (k.omega_i - k.omega_j).cross(n);
     state.rolling = rotate_into_plane(state.rolling, n) + v_L * dt;
@@ -120,6 +128,20 @@ ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& law
     out.torque_j -= M_R;
   }
   return out;
+}
+
+template ContactResult evaluate_contact<NormalModel::hertz>(const ContactConstants&, const ContactLaws&,
+                                                            const ContactKinematics&, ContactState&, double);
+template ContactResult evaluate_contact<NormalModel::jkr>(const ContactConstants&, const ContactLaws&,
+                                                          const ContactKinematics&, ContactState&, double);
+template ContactResult evaluate_contact<NormalModel::dmt>(const ContactConstants&, const ContactLaws&,
+                                                          const ContactKinematics&, ContactState&, double);
+
+ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& laws, const ContactKinematics& k,
+                               ContactState& state, double dt) {
+  return with_normal_model(laws.normal, [&](auto model) {
+    return evaluate_contact<decltype(model)::value>(c, laws, k, state, dt);
+  });
 }
 
 }  // namespace clog::contact

@@ -1,6 +1,7 @@
 clog_add_test_suite(contact
   SOURCES
     test_jkr.cpp
+    test_dmt.cpp
     test_impacts.cpp
     test_resistance.cpp
     test_history_stability.cpp

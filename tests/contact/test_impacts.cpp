@@ -85,7 +85,7 @@ TEST_CASE("undamped adhesive impacts stick below the elastic JKR sticking veloci
   for (bool wall : {false, true}) {
     ImpactSetup s;
     s.material.surface_energy = 10e-3;
-    s.laws.damping = false;
+    s.laws.damping = DampingModel::none;
     s.wall = wall;
     s.safety_factor = 500;
     const double r = s.radius, m = 4.0 / 3.0 * pi * r * r * r * s.density;
@@ -103,7 +103,7 @@ TEST_CASE("damped adhesive impacts stick below a higher critical speed and e ris
   ImpactSetup s;
   s.material.surface_energy = 10e-3;
   ImpactSetup undamped = s;
-  undamped.laws.damping = false;
+  undamped.laws.damping = DampingModel::none;
   const double v_elastic = sticking_velocity(undamped, 1e-4, 10.0);
   const double v_damped = sticking_velocity(s, 1e-4, 100.0);
   CHECK(v_damped > 1.5 * v_elastic);  // dissipation during loading raises the capture speed
@@ -129,7 +129,7 @@ TEST_CASE("in an isolated contact the mechanical energy never increases") {
     m.surface_energy = 10e-3;
     ContactParams params;
     params.particles = params.walls = m;
-    params.laws.damping = damping;
+    params.laws.damping = damping ? DampingModel::restitution : DampingModel::none;
     params.max_impact_speed = 2.0;
     const double r = 1e-6, rho = 2500;
     const ContactEffect probe(params);

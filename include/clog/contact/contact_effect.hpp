@@ -17,7 +17,7 @@ namespace clog::contact {
 struct ContactParams {
   Material particles;  ///< material of every particle
   Material walls;      ///< material of the walls (fibers)
-  ContactLaws laws;    ///< which laws are included
+  ContactLaws laws;    ///< one law per slot (contact_laws.hpp); checked by the constructor
   /// Fastest impact the scene can produce, m/s: sets the collision time and so the stable step.
   double max_impact_speed = 1.0;
   /// Stable step = collision time / safety_factor (20 resolves a Hertz impact to ~1% in e).
@@ -32,7 +32,8 @@ class ContactEffect final : public Effect {
  public:
   explicit ContactEffect(const ContactParams& params);
 
-  std::string name() const override { return "contact (JKR)"; }
+  /// "contact (JKR)", "contact (Hertz)" or "contact (DMT)", after the normal model.
+  std::string name() const override;
   FieldSet required_fields() const override { return OptionalField::torque; }
   bool needs_neighbors() const override { return true; }
   EffectRate rate() const override { return EffectRate::collision; }
@@ -52,9 +53,10 @@ class ContactEffect final : public Effect {
 
   /// Collision time of the stiffest, fastest contact of particles of radius r and density ρ:
   /// the Hertz duration t_c = 2.868 (m*² / (R E*² v))^{1/5} (Johnson 1985, Eq. 11.24) at
-  /// v = max_impact_speed, the JKR small-oscillation period 2π √(m*/k) around â = 1, and the
-  /// time δ_C / v to cross the adhesive neck's range at that speed, whichever is shortest (the
-  /// stable step is this divided by safety_factor).
+  /// v = max_impact_speed and, with adhesion, the small-oscillation period 2π √(m*/k) at zero load
+  /// (JKR: â = 1; DMT: δ_0, where Hertz's force equals F_C) and the time to cross the adhesive
+  /// range at that speed (JKR: δ_C / v; DMT: δ_0 / v), whichever is shortest (the stable step is
+  /// this divided by safety_factor).
   double collision_time(double radius, double density) const;
 
  private:

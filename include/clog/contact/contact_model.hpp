@@ -1,25 +1,18 @@
 #pragma once
 /// @file
-/// One adhesive contact, evaluated from its geometry, its kinematics and its history: JKR normal
-/// force, normal damping, and the spring-dashpot-sliders of sliding, twisting and rolling (the
-/// paper's Eqs. 6–8; Marshall 2009, J. Comput. Phys. 228, 1541, Sec. 3).
+/// One adhesive contact, evaluated from its geometry, its kinematics and its history: the normal
+/// force of the chosen model (JKR, Hertz or DMT), normal damping, and the spring-dashpot-sliders
+/// of sliding, twisting and rolling (the paper's Eqs. 6–8; Marshall 2009, J. Comput. Phys. 228,
+/// 1541, Sec. 3). The laws are chosen per slot in ContactLaws (contact_laws.hpp).
 
 #include <string_view>
+#include <type_traits>
 
+#include "clog/contact/contact_laws.hpp"
 #include "clog/contact/material.hpp"
 #include "clog/core/vec3.hpp"
 
 namespace clog::contact {
-
-/// Which laws a contact model includes (the slots). A scene leaves out what it does not need:
-/// without adhesion the normal law is Hertz; a law switched off is not evaluated at all.
-struct ContactLaws {
-  bool adhesion = true;  ///< JKR (true) or Hertz (false) normal force
-  bool damping = true;   ///< normal and tangential dashpots
-  bool sliding = true;   ///< sliding spring-dashpot-slider (and its torque)
-  bool twisting = true;  ///< twisting spring-dashpot-slider
-  bool rolling = true;   ///< rolling spring-slider (needs adhesion: its stiffness is 4 F_C â^{3/2})
-};
 
 /// What a contact remembers between steps (stored per contact, keyed by the pair's ids).
 struct ContactState {
@@ -32,15 +25,16 @@ struct ContactState {
 /// Constants of one pair of bodies, computed once from PairProperties (per pair of radii).
 struct ContactConstants {
   double radius, mass, modulus, shear_modulus;  ///< R, m*, E*, G*
-  double pull_off_force;      ///< F_C = 3πγR, N (0 without adhesion)
-  double a0;                  ///< a_0, m (JKR only)
-  double critical_overlap;    ///< δ_C, m (0 without adhesion)
+  double pull_off_force;      ///< F_C: 3πγR (JKR), 4πγR (DMT), 0 (Hertz, or γ = 0), N
+  double a0;                  ///< a_0, m (JKR only, else 0)
+  double critical_overlap;    ///< δ_C, m (JKR only, else 0: the contact ends at δ < 0)
   double alpha;               ///< α(e)
   double damping_scale;       ///< α √(2 m* (4/3) E* a_0): η_N = damping_scale · â^{1/2} (JKR)
   double friction;            ///< τ_f
   double rolling_limit;       ///< θ_crit R, m: largest rolling displacement
 };
 
+/// The constants of a pair under `laws` (assumed valid: ContactLaws::validate).
 ContactConstants contact_constants(const PairProperties& pair, const ContactLaws& laws);
 
 /// Geometry and motion of the two bodies at a contact. Body j may be a wall (zero velocity).
@@ -62,15 +56,40 @@ struct ContactResult {
 };
 
 /// Whether a contact exists: it forms at touch (δ >= 0) and, if it existed, persists while
-/// δ > −δ_C (JKR hysteresis). Without adhesion δ_C = 0.
+/// δ > −δ_C (JKR hysteresis). For Hertz and DMT (and JKR with γ = 0) δ_C = 0: it ends at δ < 0.
 inline bool in_contact(double overlap, bool was_in_contact, const ContactConstants& c) {
   return overlap >= 0.0 || (was_in_contact && overlap > -c.critical_overlap);
 }
 
-/// Evaluates the contact over a step dt, updating its history (springs integrated over dt, kept in
-/// the tangent plane as the contact rotates, truncated at the Coulomb-type limits of Eq. 8 when
-/// they slip). Order (as LAMMPS granular): normal force, damping, critical force, sliding,
-/// twisting, rolling. Call only when in_contact() holds.
+/// Evaluates the contact over a step dt with normal model N, updating its history (springs
+/// integrated over dt, kept in the tangent plane as the contact rotates, truncated at the
+/// Coulomb-type limits of Eq. 8 when they slip). Order (as LAMMPS granular): normal force,
+/// damping, critical force, sliding, twisting, rolling. Call only when in_contact() holds. The
+/// pair loop calls this with N fixed outside the loop (with_normal_model); `laws.normal` is not
+/// read.
+template <NormalModel N>
+ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& laws,
+                               const ContactKinematics& k, ContactState& state, double dt);
+extern template ContactResult evaluate_contact<NormalModel::hertz>(const ContactConstants&, const ContactLaws&,
+                                                                   const ContactKinematics&, ContactState&, double);
+extern template ContactResult evaluate_contact<NormalModel::jkr>(const ContactConstants&, const ContactLaws&,
+                                                                 const ContactKinematics&, ContactState&, double);
+extern template ContactResult evaluate_contact<NormalModel::dmt>(const ContactConstants&, const ContactLaws&,
+                                                                 const ContactKinematics&, ContactState&, double);
+
+/// Calls f(std::integral_constant<NormalModel, model>{}) and returns its result: the one switch
+/// on the normal model, made outside a loop that then calls evaluate_contact<decltype(tag)::value>.
+template <class F>
+decltype(auto) with_normal_model(NormalModel model, F&& f) {
+  switch (model) {
+    case NormalModel::hertz: return f(std::integral_constant<NormalModel, NormalModel::hertz>{});
+    case NormalModel::dmt: return f(std::integral_constant<NormalModel, NormalModel::dmt>{});
+    case NormalModel::jkr: break;
+  }
+  return f(std::integral_constant<NormalModel, NormalModel::jkr>{});
+}
+
+/// evaluate_contact with the normal model of `laws` (one switch per call: for single contacts).
 ContactResult evaluate_contact(const ContactConstants& c, const ContactLaws& laws,
                                const ContactKinematics& k, ContactState& state, double dt);
 
