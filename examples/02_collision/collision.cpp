@@ -18,7 +18,7 @@
 //
 // Run: build/bin/clog_collision [--radius 1e-6] [--density 2500] [--youngs-modulus 2e8]
 //        [--poisson 0.33] [--restitution 0.7] [--friction 0.3] [--surface-energy 0.01] [--wall]
-//        (--velocity V | --sweep VMIN VMAX N) [--find-sticking-velocity]
+//        [--normal-model jkr|dmt|hertz] (--velocity V | --sweep VMIN VMAX N) [--find-sticking-velocity]
 // Output: CSV on stdout, header v_in,v_out,e_eff,contact_time,max_tensile_force,stuck (SI).
 // =================================================================================================
 
@@ -75,6 +75,11 @@ Options parse(int argc, char** argv) {
     else if (key == "--friction") m.friction = value();
     else if (key == "--surface-energy") m.surface_energy = value();
     else if (key == "--wall") o.impact.wall = true;
+    else if (key == "--normal-model") {  // dmt and hertz have no rolling law: a head-on impact does not roll
+      if (a + 1 >= argc) throw Error(fmt::format("option {} needs a value", key));
+      o.impact.laws.normal = normal_model_from_name(argv[++a], "option --normal-model");
+      if (o.impact.laws.normal != NormalModel::jkr) o.impact.laws.rolling = RollingModel::none;
+    }
     else if (key == "--velocity") o.impact.speed = value(), speed_given = true;
     else if (key == "--sweep") {
       o.v_min = value();
