@@ -32,13 +32,13 @@ ImpactResult simulate_impact(const ImpactSetup& s) {
   const double e_eff = s.material.youngs_modulus / (2.0 * (1.0 - s.material.poisson_ratio * s.material.poisson_ratio));
   const double hertz_duration = 2.868 * std::pow(m_eff * m_eff / (r_eff * e_eff * e_eff * s.speed), 0.2);
   const double hertz_overlap = std::pow(15.0 * m_eff * s.speed * s.speed / (16.0 * e_eff * std::sqrt(r_eff)), 0.4);
-  // Hertz and JKR are small-strain laws (contact radius a = √(R δ) ≪ R, accurate for δ ≪ r); at
+  // Hertz, JKR and DMT are small-strain laws (contact radius a = √(R δ) ≪ R, accurate for δ ≪ r); at
   // an overlap of one radius a sphere's centre reaches the wall, and beyond it the bodies pass
   // through each other. Such an impact is refused rather than reported as a pass-through.
   constexpr double max_overlap_ratio = 1.0;
   auto refuse = [&](double overlap, const char* what) {
     throw Error(fmt::format("simulate_impact: at {} m/s the {} overlap is {:.3g} of the radius (valid: <= {}): the "
-                            "impact is outside the small-strain contact model (Hertz, JKR); lower the speed or "
+                            "impact is outside the small-strain contact model (Hertz, JKR, DMT); lower the speed or "
                             "raise the Young's modulus",
                             s.speed, what, overlap / r, max_overlap_ratio));
   };

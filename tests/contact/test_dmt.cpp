@@ -47,7 +47,7 @@ TEST_CASE("DMT pull-off force is 4πγR, 4/3 of JKR's 3πγR") {
   CHECK(c.a0 == 0.0);
 }
 
-TEST_CASE("quasi-static DMT pull-off: largest tension 4πγR, at touch; separation as soon as δ < 0") {
+TEST_CASE("quasi-static DMT pull-off: largest tension 4πγR at touch, separation as soon as δ < 0") {
   // δ decreases from 2 δ_0 in steps of δ_0/1000 with zero velocity (no damping force). δ = k·h
   // reaches 0 exactly, where the Hertz part vanishes and the tension is F_C; the contact must end
   // at the next step, δ = −h (no hysteresis). Tolerance 1e-12: round-off of F_C = 4πγR.

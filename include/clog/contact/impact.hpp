@@ -10,7 +10,7 @@ namespace clog::contact {
 
 struct ImpactSetup {
   Material material;         ///< of both bodies
-  ContactLaws laws;
+  ContactLaws laws;          ///< one law per slot (contact_laws.hpp)
   double radius = 1e-6;      ///< m
   double density = 2500.0;   ///< kg/m³
   double speed = 1.0;        ///< relative approach speed (sphere–sphere) or sphere speed (wall), m/s
