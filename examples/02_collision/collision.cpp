@@ -18,7 +18,8 @@
 //
 // Run: build/bin/clog_collision [--radius 1e-6] [--density 2500] [--youngs-modulus 2e8]
 //        [--poisson 0.33] [--restitution 0.7] [--friction 0.3] [--surface-energy 0.01] [--wall]
-//        (--velocity V | --sweep VMIN VMAX N) [--find-sticking-velocity]   (--help: ranges)
+//        [--normal-model jkr|dmt|hertz] (--velocity V | --sweep VMIN VMAX N) [--find-sticking-velocity]
+//        (--help: every option with its range)
 // Output: CSV on stdout, header v_in,v_out,e_eff,contact_time,max_tensile_force,stuck (SI).
 // =================================================================================================
 
@@ -63,6 +64,9 @@ Options parse(int argc, char** argv, bool& help) {
   cli.add("--friction", m.friction, "friction coefficient").range(0.0, 10.0);
   cli.add("--surface-energy", m.surface_energy, "surface energy gamma, J/m2 (0: no adhesion)").range(0.0, 10.0);
   cli.flag("--wall", o.impact.wall, "one sphere hits a flat wall of the same material");
+  std::string normal_model = "jkr";
+  cli.add("--normal-model", normal_model, "normal contact model (dmt and hertz without the rolling law: a head-on "
+                                          "impact does not roll)").choices({"jkr", "dmt", "hertz"});
   cli.add("--velocity", o.impact.speed, "one impact at this approach speed, m/s").range(0.0, 1e4).above(0.0);
   cli.add_reals("--sweep", 3, "N log-spaced impact speeds from VMIN to VMAX, m/s", [&](const std::vector<double>& v) {
        o.v_min = v[0], o.v_max = v[1];
@@ -75,6 +79,8 @@ Options parse(int argc, char** argv, bool& help) {
   cli.flag("--find-sticking-velocity", o.find_sticking, "bisect for the speed below which the spheres stick");
   help = !cli.parse(argc, argv);
   if (help) return o;
+  o.impact.laws.normal = normal_model_from_name(normal_model, "option --normal-model");
+  if (o.impact.laws.normal != NormalModel::jkr) o.impact.laws.rolling = RollingModel::none;
   o.impact.material.validate("clog_collision");
   if (cli.given("--velocity") && cli.given("--sweep")) throw Error("clog_collision: give --velocity V or --sweep VMIN VMAX N, not both");
   if (!cli.given("--velocity") && !cli.given("--sweep") && !o.find_sticking)
