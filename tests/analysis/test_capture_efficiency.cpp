@@ -115,7 +115,7 @@ TEST_CASE("a deposited particle on the periodic seam captures the particles head
   CHECK(res.escaped == res.released - expected);
 }
 
-TEST_CASE("the nodal release grid starts on the seam; kept trajectories change nothing") {
+TEST_CASE("the nodal release grid starts on the seam, and kept trajectories change nothing") {
   // Uniform flow along x, a deposited sphere of radius r_p centred on the seam y = 0 ≡ Y: the
   // straight trajectories released within 2 r_p of its axis are captured (exact in y–z).
   const Vec3 L(40 * rp, 30 * rp, 40 * rp);

@@ -87,7 +87,7 @@ TEST_CASE("a CSV series resumed after a restart keeps the rows up to the restart
   CHECK_THROWS_WITH(other.resume_at(1.0), Catch::Contains("expected 'time,m'"));
 }
 
-TEST_CASE("a CSV series is on disk row by row; a row torn by a crash is dropped on resume") {
+TEST_CASE("a CSV series is on disk row by row, and a row torn by a crash is dropped on resume") {
   const auto p = scratch("streamed.csv");
   fs::remove(p);
   io::CsvSeries csv(p, {"time", "n"});

@@ -159,7 +159,7 @@ TEST_CASE("a coupled checkpoint carries the gas state, and a file of another gri
   CHECK_THROWS_WITH(io::read_checkpoint(path, other_sim), Catch::Contains("unread bytes"));
 }
 
-TEST_CASE("a gas state carries velocity, pressure and gas fraction; another grid is refused") {
+TEST_CASE("a gas state carries velocity, pressure and gas fraction, and another grid is refused") {
   const Domain d(Vec3::Zero(), Vec3(100e-6, 30e-6, 40e-6), {false, true, true});
   fluid::GasSolver gas(d, {}, fluid::FlowBoundaries::inlet_outlet_x(0.1), {}, {.spacing = 10e-6});
   std::vector<double> phi(gas.gas_fraction().size(), 1.0);
@@ -186,7 +186,7 @@ TEST_CASE("a gas state carries velocity, pressure and gas fraction; another grid
   CHECK_THROWS(io::read_gas_state(scratch("not_gas.ckpt"), fresh));
 }
 
-TEST_CASE("a coupled checkpoint carries the driver's state; without it the file still reads") {
+TEST_CASE("a coupled checkpoint carries the driver's state, and without it the file still reads") {
   auto sim = make_scene();
   for (int s = 0; s < 5; ++s) sim.step();
   const Domain d = sim.domain();
