@@ -26,3 +26,12 @@ if(CLOG_BUILD_TESTS)
     set_tests_properties(examples/input_errors PROPERTIES LABELS examples TIMEOUT 300)
   endif()
 endif()
+
+# The paper's campaign pipeline (examples/10_paper) end to end on tiny windows: runs, manifest,
+# summaries, plots (about a minute).
+if(CLOG_BUILD_TESTS AND TARGET clog_clogging)
+  add_test(NAME examples/paper_pipeline
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/10_paper/pipeline_test.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/paper_pipeline)
+  set_tests_properties(examples/paper_pipeline PROPERTIES LABELS examples TIMEOUT 600)
+endif()

@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""The campaign engine of the paper's reproduction (examples/10_paper): a table of runs, a manifest,
+parallel execution over the cores, resumption, and the small summary each finished run leaves.
+
+A run is one call of a libclog tool (clog_clogging for the scenes) with its own folder. The engine
+  - skips a run whose folder holds summary.json (finished);
+  - restarts an interrupted clogging run from its checkpoint (final.ckpt, written every
+    --checkpoint-every minutes and on SIGINT/SIGTERM), and starts the others afresh;
+  - after a run, writes summary.json (parameters, wall time, the end-of-run counts, the clogging
+    instant), final_particles.csv (x, y, z, r, flags of the last frame: the side views), keeps
+    series.csv, run.log and the snapshots, and deletes the large files (checkpoint, ParaView
+    frames), so that the folder can be committed (the gas snapshots, .gas, are git-ignored);
+  - keeps manifest.csv (run id, figure, parameters, seed, status, wall time, folder) up to date,
+    rewritten atomically after every change.
+Standard library only (matplotlib is needed by the figures, not here).
+"""
+import csv
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+from clog_vtk import read_series  # noqa: E402
+
+MANIFEST_COLUMNS = ["run_id", "figure", "kappa_q", "particle_radius_um", "adhesion", "t_end", "seed", "status",
+                    "wall_s", "folder"]
+KEPT = {"series.csv", "summary.json", "final_particles.csv", "run.log", "run.txt"}
+
+
+@dataclass
+class Run:
+    """One clog_clogging run of the campaign: the scene's parameters and the figures that use it."""
+    run_id: str
+    figures: list
+    kappa_q: float
+    seed: int
+    t_end: float = 120.0
+    particle_radius_um: float = 1.0
+    adhesion: float = 480.0
+    extra: list = field(default_factory=list)  # further clog_clogging options
+
+    def arguments(self):
+        return ["--kappa-q", f"{self.kappa_q:g}", "--seed", str(self.seed), "--t-end", f"{self.t_end:g}",
+                "--particle-radius", f"{self.particle_radius_um:g}", "--adhesion-parameter", f"{self.adhesion:g}",
+                "--frames", "1", "--quiet", "--checkpoint-every", "5"] + self.extra
+
+
+class Campaign:
+    def __init__(self, out, build, jobs):
+        self.out = Path(out)
+        self.build = Path(build)
+        self.jobs = jobs
+        self.lock = threading.Lock()
+        self.rows = {}
+        self.stop = threading.Event()
+        self.out.mkdir(parents=True, exist_ok=True)
+        manifest = self.out / "manifest.csv"
+        if manifest.exists():
+            with open(manifest) as f:
+                for row in csv.DictReader(f):
+                    self.rows[row["run_id"]] = row
+
+    # --- the manifest -------------------------------------------------------------------------
+    def record(self, run, status, wall=""):
+        with self.lock:
+            row = self.rows.get(run.run_id, {})
+            row.update({"run_id": run.run_id, "figure": " ".join(sorted(set(run.figures) | set(row.get("figure", "").split()))),
+                        "kappa_q": f"{run.kappa_q:g}", "particle_radius_um": f"{run.particle_radius_um:g}",
+                        "adhesion": f"{run.adhesion:g}", "t_end": f"{run.t_end:g}", "seed": str(run.seed),
+                        "status": status, "wall_s": wall or row.get("wall_s", ""),
+                        "folder": str(self.folder(run).relative_to(self.out))})
+            self.rows[run.run_id] = row
+            temporary = self.out / "manifest.csv.tmp"
+            with open(temporary, "w", newline="") as f:
+                writer = csv.DictWriter(f, MANIFEST_COLUMNS)
+                writer.writeheader()
+                for key in sorted(self.rows):
+                    writer.writerow({k: self.rows[key].get(k, "") for k in MANIFEST_COLUMNS})
+            os.replace(temporary, self.out / "manifest.csv")
+
+    def folder(self, run):
+        return self.out / "runs" / run.run_id
+
+    def finished(self, run):
+        return (self.folder(run) / "summary.json").exists()
+
+    # --- one run ------------------------------------------------------------------------------
+    def execute(self, run):
+        if self.stop.is_set():
+            return
+        folder = self.folder(run)
+        if self.finished(run):
+            self.record(run, "done")
+            return
+        folder.parent.mkdir(parents=True, exist_ok=True)
+        command = [str(self.build / "bin" / "clog_clogging"), "--output", str(folder)] + run.arguments()
+        checkpoint = folder / "final.ckpt"
+        resumed = checkpoint.exists() and (folder / "run.txt").exists()
+        command += ["--restart", str(checkpoint)] if resumed else ["--overwrite"]
+        self.record(run, "running")
+        print(f"[campaign] {'resume' if resumed else 'start '} {run.run_id}", flush=True)
+        start = time.monotonic()
+        with open(part_log(folder), "a") as log:
+            log.write(f"$ {' '.join(command)}\n")
+            log.flush()
+            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT,
+                                       env=dict(os.environ, OMP_NUM_THREADS="1"), start_new_session=True)
+            while process.poll() is None:
+                if self.stop.is_set():
+                    process.send_signal(signal.SIGINT)  # the run writes its checkpoint and stops
+                    process.wait()
+                    break
+                time.sleep(0.5)
+        wall = time.monotonic() - start
+        previous = float(self.rows.get(run.run_id, {}).get("wall_s") or 0.0) if resumed else 0.0
+        if process.returncode != 0:
+            status = "interrupted" if self.stop.is_set() or process.returncode in (130, 143) else "failed"
+            self.record(run, status, f"{previous + wall:.1f}")
+            print(f"[campaign] {status} {run.run_id} (exit {process.returncode}; log {part_log(folder)})",
+                  flush=True)
+            return
+        shutil.move(str(part_log(folder)), str(folder / "run.log"))
+        summarise(run, folder, previous + wall)
+        self.record(run, "done", f"{previous + wall:.1f}")
+        print(f"[campaign] done   {run.run_id} in {wall:.0f} s", flush=True)
+
+    def run_all(self, runs):
+        todo = [r for r in runs if not self.finished(r)]
+        for r in runs:
+            if self.finished(r):
+                self.record(r, "done")
+        print(f"[campaign] {len(runs)} runs, {len(runs) - len(todo)} finished already, {len(todo)} to run "
+              f"on {self.jobs} jobs", flush=True)
+        previous = signal.signal(signal.SIGINT, lambda *_: self.stop.set())
+        try:
+            with ThreadPoolExecutor(max_workers=self.jobs) as pool:
+                list(pool.map(self.execute, todo))
+        finally:
+            signal.signal(signal.SIGINT, previous)
+        if self.stop.is_set():
+            sys.exit("[campaign] interrupted: rerun the same command to resume (finished runs are kept, "
+                     "interrupted ones continue from their checkpoints)")
+        failed = [r.run_id for r in runs if self.rows.get(r.run_id, {}).get("status") == "failed"]
+        if failed:
+            sys.exit(f"[campaign] failed runs: {' '.join(failed)} (see their .log.part files)")
+
+
+def part_log(folder):
+    """The log of a run while it is not finished (beside its folder, which --overwrite may empty)."""
+    return folder.parent / (folder.name + ".log.part")
+
+
+def summarise(run, folder, wall):
+    """summary.json and final_particles.csv from the run's log and last frame; the large files go."""
+    log = (folder / "run.log").read_text()
+    counts = re.search(r"injected (\d+), deposited (\d+), through the gap N\* = (\d+), passed the outlet (\d+), "
+                       r"in the domain (\d+), k/k0 = ([0-9.]+)", log)
+    if not counts:
+        raise SystemExit(f"campaign: no end-of-run line in {folder / 'run.log'}")
+    clog = re.search(r"clogged at t~ = ([0-9.]+) \(N\* = (\d+), N_dep = (\d+)\)", log)
+    summary = {"run_id": run.run_id, "kappa_q": run.kappa_q, "seed": run.seed, "t_end": run.t_end,
+               "particle_radius_um": run.particle_radius_um, "adhesion": run.adhesion, "wall_s": round(wall, 1),
+               "injected": int(counts[1]), "deposited": int(counts[2]), "n_star": int(counts[3]),
+               "passed_outlet": int(counts[4]), "in_domain": int(counts[5]), "k_over_k0": float(counts[6]),
+               "clogged": bool(clog), "clog_time_tilde": float(clog[1]) if clog else None,
+               "n_star_at_clog": int(clog[2]) if clog else None, "n_dep_at_clog": int(clog[3]) if clog else None}
+    time_s, last = read_series(folder / "particles.pvd")[-1]
+    with open(folder / "final_particles.csv", "w") as f:
+        f.write(f"# the last particle frame of {run.run_id}, t = {time_s:.6g} s (SI)\nx,y,z,r,flags\n")
+        for (x, y, z), r, flags in zip(last["position"], last["radius"], last["flags"]):
+            f.write(f"{x:.6e},{y:.6e},{z:.6e},{r:.6e},{int(flags)}\n")
+    temporary = folder / "summary.json.tmp"
+    temporary.write_text(json.dumps(summary, indent=1) + "\n")
+    os.replace(temporary, folder / "summary.json")
+    for path in folder.iterdir():  # snapshots (deposit .csv, gas .gas) stay for the capture measurements
+        if path.name not in KEPT and not path.name.startswith("snapshot_ndep_"):
+            path.unlink()
+
+
+def load_summaries(out, runs):
+    """The summaries and series of the finished runs among `runs` (a dict by run id)."""
+    found = {}
+    for run in runs:
+        folder = Path(out) / "runs" / run.run_id
+        if (folder / "summary.json").exists():
+            summary = json.loads((folder / "summary.json").read_text())
+            with open(folder / "series.csv") as f:
+                summary["series"] = list(csv.DictReader(line for line in f if not line.startswith("#")))
+            summary["folder"] = folder
+            found[run.run_id] = summary
+    return found
