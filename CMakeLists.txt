@@ -21,21 +21,32 @@ if(CLOG_SANITIZE)
   add_link_options(-fsanitize=${CLOG_SANITIZE})
 endif()
 
+# One option per module; a module needs the modules it links (libclog/<module>/CMakeLists.txt) and
+# configuring one whose module is off stops with an error naming both. Each module looks for its
+# third-party packages itself (clog_add_module PACKAGES): FFTW only with electrostatics, SUNDIALS
+# and voro++ only with analysis. In dependency order, as libclog/CMakeLists.txt adds them.
+set(CLOG_ALL_MODULES core contact electrostatics drag fluid coupling analysis io)
+set(CLOG_MODULES "")
+foreach(module IN LISTS CLOG_ALL_MODULES)
+  string(TOUPPER ${module} upper)
+  option(CLOG_BUILD_${upper} "Build clog::${module}" ON)
+  if(CLOG_BUILD_${upper})
+    list(APPEND CLOG_MODULES ${module})
+  endif()
+endforeach()
+if(NOT CLOG_MODULES)
+  message(FATAL_ERROR "every CLOG_BUILD_<MODULE> option is OFF: nothing to build (clog::core at least)")
+endif()
+
 include(GNUInstallDirs)
+set(CLOG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/clog)
 include(cmake/ClogTargets.cmake)
 
 # Every executable (examples, benchmarks, tools, tests) lands in build/bin/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(fmt 9 REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-find_package(FFTW3 REQUIRED)  # cmake/FindFFTW3.cmake
-find_package(SUNDIALS 6 REQUIRED)  # ARKODE, for test-particle trajectories (clog::analysis)
-find_package(VoroPP REQUIRED)  # cmake/FindVoroPP.cmake (voro++, clog::analysis)
-
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindFFTW3.cmake, FindVoroPP.cmake
 add_subdirectory(libclog)
 
 if(CLOG_BUILD_TESTS)
@@ -49,11 +60,11 @@ if(CLOG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
-# ---- CMake package: find_package(clog) + clog::clog -------------------------------------
+# ---- CMake package: find_package(clog [COMPONENTS ...]) + clog::<module>, clog::clog ----------
+# One export file per module (clog_<module>-targets.cmake, written by clog_add_module); the
+# config loads those requested and the modules they link, and looks only for their packages.
 include(CMakePackageConfigHelpers)
-set(CLOG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/clog)
-install(DIRECTORY include/clog DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT clogTargets NAMESPACE clog:: DESTINATION ${CLOG_CMAKE_DIR})
+clog_config_module_table(CLOG_CONFIG_MODULE_TABLE)
 configure_package_config_file(cmake/clogConfig.cmake.in
   ${PROJECT_BINARY_DIR}/clogConfig.cmake INSTALL_DESTINATION ${CLOG_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/clogConfigVersion.cmake

@@ -3,7 +3,13 @@
 
 # One benchmark executable; CLOG_SOURCE_DIR lets the CSV header name the commit (git rev-parse at
 # run time).
+# One that needs a module switched off is left out.
 function(clog_add_benchmark name source library)
+  clog_modules_missing(missing ${library})
+  if(missing)
+    message(STATUS "benchmarks: ${name} left out: it needs ${missing}")
+    return()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${library})
   target_compile_definitions(${name} PRIVATE CLOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,8 +7,14 @@ target_link_libraries(clog_test_main PUBLIC Catch2::Catch2)
 
 set(CLOG_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# A suite that links a module switched off (CLOG_BUILD_<MODULE>=OFF) is left out, with a message.
 function(clog_add_test_suite module)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  clog_modules_missing(missing ${ARG_LIBS})
+  if(missing)
+    message(STATUS "tests/${module} left out: it needs ${missing}")
+    return()
+  endif()
   set(target clog_tests_${module})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE clog_test_main ${ARG_LIBS})

@@ -5,7 +5,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)  # standalone build
   project(clog_example_clogging LANGUAGES CXX)
 endif()
 if(NOT TARGET clog::clog)
-  find_package(clog REQUIRED)
+  find_package(clog REQUIRED COMPONENTS core contact electrostatics drag fluid coupling analysis io)  # clog::clog: these modules
 endif()
 
 add_executable(clog_clogging clogging.cpp)

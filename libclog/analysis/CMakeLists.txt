@@ -11,4 +11,5 @@ clog_add_module(analysis
     voronoi.cpp
   PUBLIC_DEPENDS clog::core clog::drag clog::electrostatics
   PRIVATE_DEPENDS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared VoroPP::voropp
-                  OpenMP::OpenMP_CXX)
+                  OpenMP::OpenMP_CXX
+  PACKAGES "SUNDIALS 6" VoroPP "OpenMP COMPONENTS CXX")  # ARKODE; cmake/FindVoroPP.cmake

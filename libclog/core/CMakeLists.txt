@@ -14,4 +14,5 @@ clog_add_module(core
     stop_request.cpp
     timer_table.cpp
     wall.cpp
-  PUBLIC_DEPENDS Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
+  PUBLIC_DEPENDS Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX
+  PACKAGES "Eigen3 3.4 NO_MODULE" "fmt 9" "OpenMP COMPONENTS CXX")

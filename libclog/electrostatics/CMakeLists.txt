@@ -14,4 +14,5 @@ clog_add_module(electrostatics
     slab_ewald.cpp
     static_cake_field.cpp
   PUBLIC_DEPENDS clog::core
-  PRIVATE_DEPENDS FFTW3::fftw3)
+  PRIVATE_DEPENDS FFTW3::fftw3
+  PACKAGES FFTW3)  # cmake/FindFFTW3.cmake (smooth PME)

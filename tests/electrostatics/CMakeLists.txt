@@ -11,4 +11,6 @@ clog_add_test_suite(electrostatics
     test_static_cake.cpp
   LIBS clog::electrostatics clog::analysis)
 # test_fmm_operators.cpp tests the FMM's internal operators (libclog/electrostatics/*.hpp).
-target_include_directories(clog_tests_electrostatics PRIVATE ${PROJECT_SOURCE_DIR}/libclog/electrostatics)
+if(TARGET clog_tests_electrostatics)
+  target_include_directories(clog_tests_electrostatics PRIVATE ${PROJECT_SOURCE_DIR}/libclog/electrostatics)
+endif()
