@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# What is bit-reproducible in clog_clogging, run by ctest (examples/08_clogging/CMakeLists.txt;
+# docs/architecture.md, "Reproducibility"). The scene's default grid (h = 2 r_p, 45 000 cells) is
+# above the 32 768 unknowns from which the gas's loops and dot products run on several threads,
+# so the thread-dependent sums are exercised:
+#   1. two runs on one thread: every output byte for byte the same;
+#   2. two runs on two threads: the same, byte for byte;
+#   3. one against two threads: the same particle counts, and ΔP (k/k0) within 1e-8 relative.
+#   bash threads_test.sh <path to clog_clogging> <scratch folder>
+set -euo pipefail
+exe=$1
+out=$2
+rm -rf "$out"
+mkdir -p "$out"
+export OMP_WAIT_POLICY=passive  # two threads on a shared 2-core machine: no spinning at barriers
+
+# t~ = 0.4: eight fluid steps of 40 particle steps (0.0499 r_f/U0), particles entering from the
+# first; the 1- and 2-thread gas differ from the second step on. (A restart is not compared here:
+# at this grid a restarted run differs from the straight one at the first step after the
+# checkpoint, whatever the thread count; docs/architecture.md, "Reproducibility".)
+run() {
+  local threads=$1 name=$2
+  shift 2
+  OMP_NUM_THREADS=$threads "$exe" --grid-spacing 2 --fluid-step 0.05 --frames 1 --output "$out/$name" --quiet "$@" \
+    >> "$out/$name.log"
+}
+run 1 one_a --t-end 0.4
+run 1 one_b --t-end 0.4
+run 2 two_a --t-end 0.4
+run 2 two_b --t-end 0.4
+
+# 1 and 2: the same thread count gives the same bytes: the series, the checkpoint (particles with
+# their contact history, the gas, the measurements) and the last frames.
+for f in series.csv final.ckpt particles_000001.vtp gas_000001.vti; do
+  cmp -s "$out/one_a/$f" "$out/one_b/$f" || { echo "FAIL: two 1-thread runs differ in $f"; exit 1; }
+  cmp -s "$out/two_a/$f" "$out/two_b/$f" || { echo "FAIL: two 2-thread runs differ in $f"; exit 1; }
+done
+
+# 3: one against two threads. The OpenMP reductions of the gas's conjugate-gradient dot products
+# add per-thread partial sums, so the iterates round differently and each solve stops at a
+# slightly different point inside its tolerance: the pressure and momentum solves stop at 1e-8
+# relative residual (clogging.cpp), which bounds how far ΔP can move; measured over this window:
+# ≤ 6.5e-12 relative (t~ = 1, seed 1). The particles feel the gas through the drag only, so over
+# so short a window their counts are the same; over long windows the trajectories diverge (the
+# contacts amplify any difference), and only the statistics agree (docs/architecture.md).
+if cmp -s "$out/one_a/final.ckpt" "$out/two_a/final.ckpt"; then
+  echo "FAIL: 1 and 2 threads now give the same checkpoint bytes: say so in docs/architecture.md" \
+       "(Reproducibility) and compare them byte for byte here"
+  exit 1
+fi
+awk -F, -v rel=1e-8 -v abs_share=1e-8 '
+  function fail(msg) { print "FAIL: 1 against 2 threads, row " FNR ": " msg; bad = 1 }
+  /^#/ || $1 == "time_s" { next }
+  FNR == NR { for (k = 1; k <= NF; ++k) one[FNR, k] = $k; rows++; next }
+  {
+    n2++
+    # time, counts (deposited ... in_domain) and the fluid step: exactly equal
+    for (k = 1; k <= 10; ++k) if (k != 3 && k != 4 && one[FNR, k] != $k) fail("column " k ": " one[FNR, k] " against " $k)
+    # k/k0 and dP: within rel of each other
+    for (k = 3; k <= 4; ++k) {
+      d = one[FNR, k] - $k; if (d < 0) d = -d
+      s = $k < 0 ? -$k : $k
+      if (d > rel * s) fail("column " k ": " one[FNR, k] " against " $k " (more than " rel " apart)")
+    }
+    # drag shares (fractions of the total drag, near 0 for the free particles): within abs_share
+    for (k = 11; k <= 13; ++k) {
+      d = one[FNR, k] - $k; if (d < 0) d = -d
+      if (d > abs_share) fail("column " k ": " one[FNR, k] " against " $k)
+    }
+  }
+  END { if (n2 != rows || rows < 9) { print "FAIL: " rows " and " n2 " rows (9 expected)"; bad = 1 }; exit bad }
+' "$out/one_a/series.csv" "$out/two_a/series.csv"
+echo "clog_clogging thread reproducibility test passed"
