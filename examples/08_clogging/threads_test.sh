@@ -15,7 +15,7 @@ mkdir -p "$out"
 export OMP_WAIT_POLICY=passive  # two threads on a shared 2-core machine: no spinning at barriers
 
 # t~ = 0.4: eight fluid steps of 40 particle steps (0.0499 r_f/U0), particles entering from the
-# first; the 1- and 2-thread gas differ from the second step on. (A restart is not compared here:
+# first; the 1- and 2-thread series are equal after the first step and differ from the second on. (A restart is not compared here:
 # at this grid a restarted run differs from the straight one at the first step after the
 # checkpoint, whatever the thread count; docs/architecture.md, "Reproducibility".)
 run() {
@@ -39,10 +39,11 @@ done
 # 3: one against two threads. The OpenMP reductions of the gas's conjugate-gradient dot products
 # add per-thread partial sums, so the iterates round differently and each solve stops at a
 # slightly different point inside its tolerance: the pressure and momentum solves stop at 1e-8
-# relative residual (clogging.cpp), which bounds how far ΔP can move; measured over this window:
-# ≤ 6.5e-12 relative (t~ = 1, seed 1). The particles feel the gas through the drag only, so over
-# so short a window their counts are the same; over long windows the trajectories diverge (the
-# contacts amplify any difference), and only the statistics agree (docs/architecture.md).
+# relative residual (clogging.cpp), which bounds how far ΔP can move; measured: ≤ 5e-12 relative
+# over this window, 6.5e-12 over t~ = 0-1 and 1.2e-11 over t~ = 0-30 (seed 1). The particles feel the gas through the drag only, so over
+# so short a window their counts are the same (measured: the same up to t~ = 79.5); over long
+# windows the contacts of the cake amplify the difference until only the statistics agree (the
+# clogging instant t~ = 100.7 against 96.7; docs/architecture.md, "Reproducibility").
 if cmp -s "$out/one_a/final.ckpt" "$out/two_a/final.ckpt"; then
   echo "FAIL: 1 and 2 threads now give the same checkpoint bytes: say so in docs/architecture.md" \
        "(Reproducibility) and compare them byte for byte here"
