@@ -24,10 +24,11 @@ if(CLOG_BUILD_TESTS AND TARGET clog_clogging AND TARGET clog_capture
   set_tests_properties(examples/clogging_smoke PROPERTIES LABELS examples TIMEOUT 300)
 endif()
 
-# What is bit-reproducible (about 45 s): two runs on one thread and two on two threads, byte for
-# byte, and one against two threads within the solver tolerance, on the default 45 000-cell grid
-# where the gas runs threaded (docs/architecture.md, "Reproducibility"). Not in the sanitizer leg:
-# it would take minutes there and the smoke test already runs the same code under the sanitizers.
+# What is bit-reproducible (about a minute: five short runs): two runs on one thread and two on
+# two threads, byte for byte, and one against two threads within the solver tolerance, on the
+# default 45 000-cell grid where the gas runs threaded (docs/architecture.md, "Reproducibility").
+# Not in the sanitizer leg: it would take minutes there, and the smoke test already runs the same
+# code under the sanitizers.
 if(CLOG_BUILD_TESTS AND TARGET clog_clogging AND NOT CLOG_SANITIZE
    AND NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_test(NAME examples/clogging_threads
