@@ -15,14 +15,15 @@ mkdir -p "$out"
 export OMP_WAIT_POLICY=passive  # two threads on a shared 2-core machine: no spinning at barriers
 
 # t~ = 0.4: eight fluid steps of 40 particle steps (0.0499 r_f/U0), particles entering from the
-# first; the 1- and 2-thread series are equal after the first step and differ from the second on. (A restart is not compared here:
-# at this grid a restarted run differs from the straight one at the first step after the
-# checkpoint, whatever the thread count; docs/architecture.md, "Reproducibility".)
+# first; the 1- and 2-thread series are equal after the first step and differ from the second on.
+# (A restart is not compared here: on this grid a restarted run leaves the straight one at the
+# first step after the checkpoint, whatever the thread count; docs/architecture.md,
+# "Reproducibility".)
 run() {
   local threads=$1 name=$2
   shift 2
-  OMP_NUM_THREADS=$threads "$exe" --grid-spacing 2 --fluid-step 0.05 --frames 1 --output "$out/$name" --quiet "$@" \
-    >> "$out/$name.log"
+  OMP_NUM_THREADS=$threads "$exe" --grid-spacing 2 --fluid-step 0.05 --frames 1 \
+    --output "$out/$name" --quiet "$@" >> "$out/$name.log"
 }
 run 1 one_a --t-end 0.4
 run 1 one_b --t-end 0.4
@@ -40,10 +41,11 @@ done
 # add per-thread partial sums, so the iterates round differently and each solve stops at a
 # slightly different point inside its tolerance: the pressure and momentum solves stop at 1e-8
 # relative residual (clogging.cpp), which bounds how far ΔP can move; measured: ≤ 5e-12 relative
-# over this window, 6.5e-12 over t~ = 0-1 and 1.2e-11 over t~ = 0-30 (seed 1). The particles feel the gas through the drag only, so over
-# so short a window their counts are the same (measured: the same up to t~ = 79.5); over long
-# windows the contacts of the cake amplify the difference until only the statistics agree (the
-# clogging instant t~ = 100.7 against 96.7; docs/architecture.md, "Reproducibility").
+# over this window, 6.5e-12 over t~ = 0-1 and 1.2e-11 over t~ = 0-30 (seed 1). The particles feel
+# the gas through the drag only, so over so short a window their counts are the same (measured:
+# the same up to t~ = 79.5); over long windows the contacts of the cake amplify the difference
+# until only the statistics agree (the clogging instant t~ = 100.7 against 96.7;
+# docs/architecture.md, "Reproducibility").
 if cmp -s "$out/one_a/final.ckpt" "$out/two_a/final.ckpt"; then
   echo "FAIL: 1 and 2 threads now give the same checkpoint bytes: say so in docs/architecture.md" \
        "(Reproducibility) and compare them byte for byte here"
@@ -56,7 +58,8 @@ awk -F, -v rel=1e-8 -v abs_share=1e-8 '
   {
     n2++
     # time, counts (deposited ... in_domain) and the fluid step: exactly equal
-    for (k = 1; k <= 10; ++k) if (k != 3 && k != 4 && one[FNR, k] != $k) fail("column " k ": " one[FNR, k] " against " $k)
+    for (k = 1; k <= 10; ++k)
+      if (k != 3 && k != 4 && one[FNR, k] != $k) fail("column " k ": " one[FNR, k] " against " $k)
     # k/k0 and dP: within rel of each other
     for (k = 3; k <= 4; ++k) {
       d = one[FNR, k] - $k; if (d < 0) d = -d
@@ -69,6 +72,9 @@ awk -F, -v rel=1e-8 -v abs_share=1e-8 '
       if (d > abs_share) fail("column " k ": " one[FNR, k] " against " $k)
     }
   }
-  END { if (n2 != rows || rows < 9) { print "FAIL: " rows " and " n2 " rows (9 expected)"; bad = 1 }; exit bad }
+  END {
+    if (n2 != rows || rows < 9) { print "FAIL: " rows " and " n2 " rows (9 expected)"; bad = 1 }
+    exit bad
+  }
 ' "$out/one_a/series.csv" "$out/two_a/series.csv"
 echo "clog_clogging thread reproducibility test passed"

@@ -1,7 +1,8 @@
 # The consumer project is configured, built and run against an installed libclog, exactly as a
 # user's project would do it: a broken export, config file or header install fails this test.
 # It asks for core and io only, with FFTW, SUNDIALS and voro++ made unfindable
-# (CMAKE_DISABLE_FIND_PACKAGE_<Package>): the config must not look for packages of modules not asked for.
+# (CMAKE_DISABLE_FIND_PACKAGE_<Package>): the config must not look for the packages of modules
+# not asked for.
 clog_modules_missing(missing clog::core clog::io)
 if(missing)
   message(STATUS "tests/package: the install-and-consume test left out: it needs ${missing}")
@@ -39,7 +40,10 @@ add_test(NAME "package: CLOG_BUILD_ANALYSIS without CLOG_BUILD_ELECTROSTATICS is
   COMMAND ${CMAKE_COMMAND} --fresh -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/refused_build
     -DCLOG_BUILD_ELECTROSTATICS=OFF -DCLOG_BUILD_ANALYSIS=ON
     -DCLOG_BUILD_TESTS=OFF -DCLOG_BUILD_EXAMPLES=OFF -DCLOG_BUILD_BENCHMARKS=OFF)
+set(refused "clog::analysis (CLOG_BUILD_ANALYSIS=ON) needs clog::electrostatics, which is off"
+            "(CLOG_BUILD_ELECTROSTATICS=OFF)")
+list(JOIN refused " " refused)
+string(REGEX REPLACE "([()])" "\\\\\\1" refused "${refused}")
+string(REPLACE " " "[ \n]+" refused "${refused}")  # CMake wraps the message's lines
 set_tests_properties("package: CLOG_BUILD_ANALYSIS without CLOG_BUILD_ELECTROSTATICS is refused"
-  PROPERTIES LABELS package TIMEOUT 120
-  PASS_REGULAR_EXPRESSION  # CMake wraps the message's lines: [ \n]+ between words
-  "clog::analysis[ \n]+\\(CLOG_BUILD_ANALYSIS=ON\\)[ \n]+needs[ \n]+clog::electrostatics,[ \n]+which[ \n]+is[ \n]+off[ \n]+\\(CLOG_BUILD_ELECTROSTATICS=OFF\\)")
+  PROPERTIES LABELS package TIMEOUT 120 PASS_REGULAR_EXPRESSION "${refused}")
