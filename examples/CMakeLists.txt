@@ -1,13 +1,24 @@
 # Literate example drivers; each folder also builds on its own against an installed libclog.
-add_subdirectory(01_frozen_capture)
-add_subdirectory(02_collision)
-add_subdirectory(03_field)
-add_subdirectory(04_drag)
-add_subdirectory(05_voronoi)
-add_subdirectory(06_capture)
-add_subdirectory(07_cylinder_array)
-add_subdirectory(08_clogging)
-add_subdirectory(09_fixed_bed)
+# Each with the modules its sources include; one that needs a module switched off is left out.
+function(clog_add_example folder)
+  list(TRANSFORM ARGN PREPEND clog:: OUTPUT_VARIABLE libraries)
+  clog_modules_missing(missing ${libraries})
+  if(missing)
+    message(STATUS "examples/${folder} left out: it needs ${missing}")
+    return()
+  endif()
+  add_subdirectory(${folder})
+endfunction()
+
+clog_add_example(01_frozen_capture core coupling drag fluid io)
+clog_add_example(02_collision core contact io)
+clog_add_example(03_field core electrostatics io)
+clog_add_example(04_drag core drag io)
+clog_add_example(05_voronoi core analysis io)
+clog_add_example(06_capture core analysis coupling drag fluid io)
+clog_add_example(07_cylinder_array core fluid io)
+clog_add_example(08_clogging core contact electrostatics drag fluid coupling analysis io)
+clog_add_example(09_fixed_bed core coupling io)
 
 # Every tool with bad and extreme input (issue 15): clear refusals, quickly, and --help everywhere.
 if(CLOG_BUILD_TESTS)

@@ -5,7 +5,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)  # standalone build
   project(clog_example_drag LANGUAGES CXX)
 endif()
 if(NOT TARGET clog::drag)
-  find_package(clog REQUIRED COMPONENTS drag)
+  find_package(clog REQUIRED COMPONENTS drag io)
 endif()
 
 # The library target is clog_drag already; the program is named clog_drag by OUTPUT_NAME.

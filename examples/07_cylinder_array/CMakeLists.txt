@@ -5,7 +5,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)  # standalone build
   project(clog_example_cylinder_array LANGUAGES CXX)
 endif()
 if(NOT TARGET clog::fluid)
-  find_package(clog REQUIRED COMPONENTS fluid)
+  find_package(clog REQUIRED COMPONENTS fluid io)
 endif()
 
 add_executable(clog_cylinder_array cylinder_array.cpp)

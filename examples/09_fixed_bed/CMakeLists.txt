@@ -5,7 +5,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)  # standalone build
   project(clog_example_fixed_bed LANGUAGES CXX)
 endif()
 if(NOT TARGET clog::coupling)
-  find_package(clog REQUIRED COMPONENTS coupling)
+  find_package(clog REQUIRED COMPONENTS coupling io)
 endif()
 
 add_executable(clog_fixed_bed fixed_bed.cpp)
