@@ -388,8 +388,10 @@ int main(int argc, char** argv) try {
     sampler->refresh();
     fmt::print("  restarted from {} at t~ = {:.3f} with {} particles\n", par.restart, sim.time() / par.time_unit(),
                sim.particles().size());
+    runner.coupling().resume_deposit();  // the gas fractions came with the checkpoint
+  } else {
+    runner.coupling().update_gas_fraction();
   }
-  runner.coupling().update_gas_fraction();
 
   // Step 4: measurements and output. N* counts the particles through the gap between the fiber
   // and its image (the plane of the fiber axis); the pore is clogged at the last such passage

@@ -5,7 +5,9 @@
 # so the thread-dependent sums are exercised:
 #   1. two runs on one thread: every output byte for byte the same;
 #   2. two runs on two threads: the same, byte for byte;
-#   3. one against two threads: the same particle counts, and ΔP (k/k0) within 1e-8 relative.
+#   3. one against two threads: the same particle counts, and ΔP (k/k0) within 1e-8 relative;
+#   4. a run to t~ = 0.2 restarted from its checkpoint to 0.4: the series byte for byte the
+#      straight run's (the checkpoint holds the gas fractions, TwoWayCoupling::resume_deposit).
 #   bash threads_test.sh <path to clog_clogging> <scratch folder>
 set -euo pipefail
 exe=$1
@@ -16,9 +18,6 @@ export OMP_WAIT_POLICY=passive  # two threads on a shared 2-core machine: no spi
 
 # t~ = 0.4: eight fluid steps of 40 particle steps (0.0499 r_f/U0), particles entering from the
 # first; the 1- and 2-thread series are equal after the first step and differ from the second on.
-# (A restart is not compared here: on this grid a restarted run leaves the straight one at the
-# first step after the checkpoint, whatever the thread count; docs/architecture.md,
-# "Reproducibility".)
 run() {
   local threads=$1 name=$2
   shift 2
@@ -29,6 +28,8 @@ run 1 one_a --t-end 0.4
 run 1 one_b --t-end 0.4
 run 2 two_a --t-end 0.4
 run 2 two_b --t-end 0.4
+run 1 restarted --t-end 0.2
+run 1 restarted --t-end 0.4 --restart "$out/restarted/final.ckpt"
 
 # 1 and 2: the same thread count gives the same bytes: the series, the checkpoint (particles with
 # their contact history, the gas, the measurements) and the last frames.
@@ -77,4 +78,9 @@ awk -F, -v rel=1e-8 -v abs_share=1e-8 '
     exit bad
   }
 ' "$out/one_a/series.csv" "$out/two_a/series.csv"
+# 4: the restart continues the straight run bit for bit (series rows come every fluid step, so both
+# series have the same rows; the frames differ by design: the first run wrote one at t~ = 0.2).
+cmp -s "$out/one_a/series.csv" "$out/restarted/series.csv" ||
+  { echo "FAIL: the restarted run's series differs from the straight run's:";
+    diff "$out/one_a/series.csv" "$out/restarted/series.csv" | head -6; exit 1; }
 echo "clog_clogging thread reproducibility test passed"

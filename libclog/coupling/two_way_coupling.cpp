@@ -34,12 +34,36 @@ TwoWayCoupling::TwoWayCoupling(fluid::GasSolver& gas, Simulation& simulation, st
   timer_deposit_ = timers_.add("gas: deposition (Eq. 3, phi_f)");
 }
 
-std::size_t TwoWayCoupling::update_gas_fraction() {
+void TwoWayCoupling::sort_particles_by_id() {
   const ParticleStore& p = sim_.particles();
   const std::size_t n = p.size();
   const auto ids = p.id();
   values_.resize(n);
   for (std::size_t i = 0; i < n; ++i) values_[i] = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius()[i], 3);
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);
+  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+}
+
+void TwoWayCoupling::record_deposit() {
+  const ParticleStore& p = sim_.particles();
+  const std::size_t n = p.size();
+  const auto ids = p.id();
+  deposited_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) deposited_[j] = {ids[order_[j]], p.position()[order_[j]], values_[order_[j]]};
+  std::fill(solid_.begin(), solid_.end(), 0.0);
+  kernel_.deposit(gas_.grid(), -1, p.position(), values_, cell_active_, solid_);
+}
+
+void TwoWayCoupling::resume_deposit() {
+  sort_particles_by_id();
+  record_deposit();
+}
+
+std::size_t TwoWayCoupling::update_gas_fraction() {
+  const ParticleStore& p = sim_.particles();
+  const auto ids = p.id();
+  sort_particles_by_id();
   // The previous solid fraction as the next step's ∂φ_f/∂t must see it: the particles that appeared
   // since the last deposit (injected at the inlet) are added where they are now, those that
   // disappeared (removed at an open face) are taken out where they were. Their volume crossed the
@@ -51,9 +75,6 @@ std::size_t TwoWayCoupling::update_gas_fraction() {
   std::vector<double>& changed_v = changed_values_;
   changed_x.clear();
   changed_v.clear();
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);
-  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
   std::size_t k = 0;  // merge of the id-sorted previous and current sets
   for (std::uint32_t i : order_) {
     while (k < deposited_.size() && deposited_[k].id < ids[i]) {  // gone since the last deposit
@@ -73,11 +94,7 @@ std::size_t TwoWayCoupling::update_gas_fraction() {
     changed_v.push_back(-deposited_[k].volume);
   }
   if (!changed_x.empty()) kernel_.deposit(gas_.grid(), -1, changed_x, changed_v, cell_active_, solid_previous_);
-  deposited_.resize(n);
-  for (std::size_t j = 0; j < n; ++j) deposited_[j] = {ids[order_[j]], p.position()[order_[j]], values_[order_[j]]};
-
-  std::fill(solid_.begin(), solid_.end(), 0.0);
-  kernel_.deposit(gas_.grid(), -1, p.position(), values_, cell_active_, solid_);
+  record_deposit();
   std::size_t clamped = 0;
   auto gas_fraction = [&](double solid, bool count) {
     double phi_f = 1.0 - solid;

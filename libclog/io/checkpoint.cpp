@@ -111,6 +111,8 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& simul
   payload.write_array(std::span<const double>(gas.pressure()));
   write_faces(payload, gas.interphase_momentum());
   write_faces(payload, gas.interphase_coefficient());
+  payload.write_array(std::span<const double>(gas.gas_fraction()));
+  payload.write_array(std::span<const double>(gas.previous_gas_fraction()));
   if (!driver_state.empty()) {
     payload.write_tag("driver");
     payload.write_array(driver_state);
@@ -128,7 +130,7 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& simulation, 
   // Read into copies first, so that a damaged file leaves both unchanged.
   fluid::FaceField velocity = gas.velocity(), momentum = gas.interphase_momentum(),
                    coefficient = gas.interphase_coefficient();
-  std::vector<double> pressure;
+  std::vector<double> pressure, fraction, previous_fraction;
   read_payload(path, [&](BinaryReader& reader, const std::string& where) {
     BinaryWriter backup;
     simulation.save(backup);
@@ -142,6 +144,11 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& simulation, 
                                 gas.pressure().size()));
       read_faces(reader, momentum, where);
       read_faces(reader, coefficient, where);
+      reader.read_array(fraction);
+      reader.read_array(previous_fraction);
+      if (fraction.size() != pressure.size() || previous_fraction.size() != pressure.size())
+        throw Error(fmt::format("{}: {} and {} gas fractions for {} cells", where, fraction.size(),
+                                previous_fraction.size(), pressure.size()));
       driver_state.clear();
       if (reader.remaining() != 0) {
         reader.expect_tag("driver");
@@ -159,6 +166,7 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& simulation, 
   std::copy(pressure.begin(), pressure.end(), gas.pressure().begin());
   gas.interphase_momentum() = momentum;
   gas.interphase_coefficient() = coefficient;
+  gas.set_gas_fraction(fraction, previous_fraction);
 }
 
 void write_gas_state(const std::filesystem::path& path, const fluid::GasSolver& gas) {

@@ -67,6 +67,12 @@ class TwoWayCoupling {
   /// total (gas + particle) volume flux through the inlet stays U0 A and no gas is expelled.
   std::size_t update_gas_fraction();
 
+  /// After a restart from a coupled checkpoint (which restores the gas fractions): rebuilds the
+  /// record of what the last update_gas_fraction() deposited from the particles as they stand,
+  /// without touching the gas, so that the next step's deposit is the uninterrupted run's. Call it
+  /// instead of update_gas_fraction() before the first step of a restarted run.
+  void resume_deposit();
+
   /// Wall time of the gas's part of the coupled steps: the gas step with the sampler's refresh
   /// (Eqs. 1–2), and the deposition of the drag reaction and the gas fraction (Eq. 3). The
   /// particle sub-steps are timed in the Simulation's own table.
@@ -79,6 +85,10 @@ class TwoWayCoupling {
   // Deposits the drag `forces` of the particles at `positions` (Eq. 3) as I_fp and hands it, with
   // coefficient_, to the gas; returns |Σ I_fp V − total| / |total| (round-off: the exchange is exact).
   double hand_reaction_to_gas(std::span<const Vec3> positions, std::span<const Vec3> forces, const Vec3& total);
+  // The particles' volumes into values_ and the id order into order_.
+  void sort_particles_by_id();
+  // deposited_ and solid_ from the particles as they stand (after sort_particles_by_id).
+  void record_deposit();
 
   fluid::GasSolver& gas_;
   Simulation& sim_;

@@ -85,6 +85,8 @@ class GasSolver {
   CellField& pressure() { return pressure_; }  ///< e.g. to restart from a saved state
   /// Gas fraction φ_f per cell, (0, 1]; set it with set_gas_fraction (checked).
   const CellField& gas_fraction() const { return gas_fraction_; }
+  /// The previous step's gas fraction, as the next step's ∂φ_f/∂t will see it (checkpoints).
+  const CellField& previous_gas_fraction() const { return gas_fraction_old_; }
   void set_gas_fraction(std::span<const double> phi_f);
   /// As set_gas_fraction(phi_f), and replaces the previous step's gas fraction, from which the next
   /// step forms ∂φ_f/∂t = (φ_f − φ_f,previous)/Δt (Eq. 1) and the ∂(φ_f ρ v)/∂t of Eq. (2).

@@ -22,7 +22,7 @@
 
 namespace clog::io {
 
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+inline constexpr std::uint32_t checkpoint_format_version = 2;  ///< 2: the coupled file holds the gas fractions
 
 /// Writes the simulation's state to `path` atomically.
 void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation);
@@ -32,9 +32,11 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& simul
 void read_checkpoint(const std::filesystem::path& path, Simulation& simulation);
 
 /// A coupled CFD-DEM checkpoint: the simulation's payload followed by the gas's state (face
-/// velocities, cell pressures, interphase momentum and its implicit coefficient) in the same file,
-/// header and checksum. The gas fraction is not stored: the coupling deposits it again from the
-/// particles (TwoWayCoupling::update_gas_fraction) after reading.
+/// velocities, cell pressures, interphase momentum and its implicit coefficient, the gas fraction
+/// and the previous step's, from which the next step forms ∂φ_f/∂t) in the same file, header and
+/// checksum. After reading, the coupling rebuilds its record of the last deposit from the
+/// particles without touching the gas (TwoWayCoupling::resume_deposit), and the run continues bit
+/// for bit.
 void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation, const fluid::GasSolver& gas);
 /// Reads what the overload above wrote into a simulation and a gas solver composed like the ones
 /// that wrote it (same grid); clog::Error as read_checkpoint, or if the grid differs. A driver
