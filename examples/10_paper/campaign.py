@@ -8,7 +8,7 @@ A run is one call of a libclog tool (clog_clogging for the scenes) with its own 
     --checkpoint-every minutes and on SIGINT/SIGTERM), and starts the others afresh;
   - after a run, writes summary.json (parameters, wall time, the end-of-run counts, the clogging
     instant), final_particles.csv (x, y, z, r, flags of the last frame: the side views), keeps
-    series.csv, run.log and the snapshots, and deletes the large files (checkpoint, ParaView
+    series.csv (every 10th row: thin_series), run.log and the snapshots, and deletes the large files (checkpoint, ParaView
     frames), so that the folder can be committed (the gas snapshots, .gas, are git-ignored);
   - keeps manifest.csv (run id, figure, parameters, seed, status, wall time, folder) up to date,
     rewritten atomically after every change.
@@ -178,12 +178,32 @@ def summarise(run, folder, wall):
         f.write(f"# the last particle frame of {run.run_id}, t = {time_s:.6g} s (SI)\nx,y,z,r,flags\n")
         for (x, y, z), r, flags in zip(last["position"], last["radius"], last["flags"]):
             f.write(f"{x:.6e},{y:.6e},{z:.6e},{r:.6e},{int(flags)}\n")
+    thin_series(folder / "series.csv")
     temporary = folder / "summary.json.tmp"
     temporary.write_text(json.dumps(summary, indent=1) + "\n")
     os.replace(temporary, folder / "summary.json")
     for path in folder.iterdir():  # snapshots (deposit .csv, gas .gas) stay for the capture measurements
         if path.name not in KEPT and not path.name.startswith("snapshot_ndep_"):
             path.unlink()
+
+
+SERIES_STRIDE = 10  # rows kept: every 10th fluid step (0.5 t~ at the default 0.05), and the last
+
+
+def thin_series(path):
+    """Keeps every SERIES_STRIDE-th data row of a run's series (and its last), so that a finished
+    run stays small enough to commit (400 kB → 40 kB for t~ = 120). Idempotent: a thinned file says so."""
+    lines = path.read_text().splitlines(keepends=True)
+    if any(line.startswith("# thinned") for line in lines):
+        return
+    comments = [line for line in lines if line.startswith("#")]
+    table = [line for line in lines if not line.startswith("#")]
+    header, rows = table[0], table[1:]
+    kept = [row for k, row in enumerate(rows) if k % SERIES_STRIDE == 0 or k == len(rows) - 1]
+    note = f"# thinned by examples/10_paper/campaign.py: every {SERIES_STRIDE}th row of {len(rows)} and the last\n"
+    temporary = path.with_suffix(".csv.tmp")
+    temporary.write_text("".join(comments) + note + header + "".join(kept))
+    os.replace(temporary, path)
 
 
 def load_summaries(out, runs):
