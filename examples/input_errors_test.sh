@@ -87,6 +87,8 @@ refuse "option --fiber: 'nan' is not a finite number" clog_voronoi --input spher
 refuse "shortest edge" clog_voronoi --input big_sphere.csv --output phi.csv --box 0 1e-5 0 1e-5 0 1e-5
 refuse "option --quadrature: 100000 is out of range (valid: an integer in [4, 256])" clog_voronoi --input spheres.csv --output phi.csv --quadrature 100000
 refuse "option --quadrature: 'nan' is not a number" clog_voronoi --input spheres.csv --output phi.csv --quadrature nan
+awk 'BEGIN { print "x,y,z,r"; for (i = 0; i < 20000; i++) printf "%.9g,%.9g,%.9g,1e-7\n", 1e-5 * (i % 100) / 100 + 5e-8, 1e-5 * int(i / 100) / 200 + 5e-8, 5e-6 }' > layer.csv
+refuse "would take about" clog_voronoi --input layer.csv --output phi.csv --box 0 1e-5 0 1e-5 0 1e-5 --fiber 5e-6 5e-6 1e-6 --quadrature 256
 refuse "option --box: axis x has max" clog_voronoi --input spheres.csv --output phi.csv --box 1 0 0 1 0 1
 
 # --- clog_capture: threads, grid, deposit file; all before the 45 s gas solve --------------------

@@ -49,6 +49,7 @@ struct Options {
   bool fiber = false;
   double fiber_x = 0, fiber_y = 0, fiber_radius = 0;
   int quadrature = 32;
+  bool allow_long = false;
 };
 
 Options parse(int argc, char** argv, bool& help) {
@@ -69,6 +70,7 @@ Options parse(int argc, char** argv, bool& help) {
       .metavar("X Y R");
   // 256³ points per cut cell is already 1.7e7 per particle touching a fiber (minutes per cake).
   cli.add("--quadrature", o.quadrature, "points per axis measuring the part of a cell inside a fiber").range(4, 256);
+  cli.flag("--allow-long", o.allow_long, "run even when the estimated time exceeds a minute");
   help = !cli.parse(argc, argv);
   if (help) return o;
   if (o.box_given)
@@ -120,6 +122,12 @@ int main(int argc, char** argv) try {
   const Options o = parse(argc, argv, help);
   if (help) return 0;
   const Spheres s = read_spheres(o.input);
+  // The fiber's quadrature is O(n³) per cell it cuts; at most every cell, about 2 ns a point.
+  if (o.fiber)
+    io::confirm_cost("clog_voronoi", fmt::format("the fiber quadrature ({}^3 points in up to {} cells)", o.quadrature,
+                                                 s.x.size()),
+                     double(s.x.size()) * std::pow(double(o.quadrature), 3) * 2e-9, o.allow_long, "--allow-long",
+                     "or use a smaller --quadrature");
   const Domain domain = make_domain(o, s);
 
   // Step 3: the tessellation. A fiber along z, if given, bounds the cells (see voronoi.hpp for how
