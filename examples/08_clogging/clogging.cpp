@@ -127,7 +127,7 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--max-substeps", p.max_substeps, "cap on particle steps per fluid step").range(1, 1e6);
   cli.add("--stepping", p.stepping, "per-particle rates, or the fully resolved reference").choices({"multi-rate", "single-rate"});
   int particle_step = 0;
-  cli.add("--particle-step", particle_step, "particle step in collision steps (default: from drag and travel)").range(1, 1e5);
+  cli.add("--particle-step", particle_step, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
   cli.add("--fluid-step", p.fluid_step_tilde, "fluid step in r_f / U0 (0: the gas's Courant limit)").range(0.0, 1.0);
   std::string collision_step = "adaptive";
   cli.add("--collision-step", collision_step, "collision step from the pairs' speeds, or fixed").choices({"adaptive", "fixed"});
