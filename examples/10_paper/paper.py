@@ -8,7 +8,8 @@ what the PNG shows (examples/10_paper/README.md; scripts/reproduce_paper.sh call
 
 run executes the runs the figures need (campaign.py: parallel, resumable, a manifest), then
 draws the figures. --quick: fewer seeds and shorter windows, to show the pipeline working.
-Figures so far: fig2 (side views at t~ = 120 and k/k0 against t~ for kappa_q = 0, 0.079, 0.14).
+Figures so far: fig2 (side views at t~ = 120 and k/k0 against t~ for kappa_q = 0, 0.079, 0.14, the default
+scene, r_p = 1 um) and fig2_rp2.5 (the same at r_p = 2.5 um, the size Fig. 2's Re = 0.087 points to).
 """
 import argparse
 import csv
@@ -20,7 +21,6 @@ import campaign
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-RP = 1e-6  # the default scene's particle radius, m (lengths are plotted in r_p)
 FLAG_DEPOSITED = 2
 
 
@@ -28,10 +28,14 @@ FLAG_DEPOSITED = 2
 FIG2_KAPPAS = (0.0, 0.079, 0.14)
 
 
-def fig2_runs(quick):
+def fig2_runs(quick, radius_um=1.0):
+    """The default scene (r_p = 1 um); radius_um = 2.5 is the size Fig. 2's Re = 0.087 points to."""
     seeds, t_end = ((1,), 20.0) if quick else ((1, 2, 3), 120.0)
-    return [campaign.Run(run_id=f"k{k:g}_s{s}", figures=["fig2"], kappa_q=k, seed=s, t_end=t_end)
-            for k in FIG2_KAPPAS for s in seeds]
+    prefix = "" if radius_um == 1.0 else f"rp{radius_um:g}_"
+    figure = "fig2" if radius_um == 1.0 else f"fig2_rp{radius_um:g}"
+    return [campaign.Run(run_id=f"{prefix}k{k:g}_s{s}", figures=[figure], kappa_q=k, seed=s, t_end=t_end,
+                         particle_radius_um=radius_um)
+            for s in seeds for k in FIG2_KAPPAS]  # seed-major: the first seed's side views come first
 
 
 def write_csv(path, header, rows, comment):
@@ -42,7 +46,8 @@ def write_csv(path, header, rows, comment):
         writer.writerows(rows)
 
 
-def fig2_plot(out, runs, plt):
+def fig2_plot(out, runs, plt, tag=""):
+    """fig2a, fig2c and fig2_numbers (with `tag` in the names, e.g. "_rp2.5")."""
     done = campaign.load_summaries(out, runs)
     if not done:
         print("fig2: no finished runs yet")
@@ -71,10 +76,11 @@ def fig2_plot(out, runs, plt):
     ax.set_xlim(0, t_end)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title("Fig. 2(c): scaled permeability, mean ± s.d. over seeds (libclog)", fontsize=9)
+    ax.set_title(f"Fig. 2(c): scaled permeability, mean ± s.d. over seeds (libclog, r_p = {runs[0].particle_radius_um:g} um)",
+                 fontsize=9)
     fig.tight_layout()
-    fig.savefig(Path(out) / "fig2c.png", dpi=130)
-    write_csv(Path(out) / "fig2c.csv", ["kappa_q", "time_tilde", "k_over_k0_mean", "k_over_k0_sd", "seeds"], rows_c,
+    fig.savefig(Path(out) / f"fig2c{tag}.png", dpi=130)
+    write_csv(Path(out) / f"fig2c{tag}.csv", ["kappa_q", "time_tilde", "k_over_k0_mean", "k_over_k0_sd", "seeds"], rows_c,
               f"Fig. 2(c): k/k0 against t~, mean and s.d. over the seeds, each run's series interpolated every {step:g} t~")
 
     # (a) side views at the end of seed 1's runs, projected on x-y; deposited particles dark for
@@ -87,8 +93,9 @@ def fig2_plot(out, runs, plt):
     for ax, s in zip(axes[:, 0], first):
         with open(s["folder"] / "final_particles.csv") as f:
             particles = list(csv.DictReader(line for line in f if not line.startswith("#")))
+        rp = s["particle_radius_um"] * 1e-6
         for p in particles:
-            x, y, z, r = (float(p[c]) / RP for c in "xyzr")
+            x, y, z, r = (float(p[c]) / rp for c in "xyzr")
             deposited = int(p["flags"]) & FLAG_DEPOSITED != 0
             rows_a.append([f"{s['kappa_q']:g}", f"{x:.3f}", f"{y:.3f}", f"{z:.3f}", f"{r:.3f}", int(deposited)])
             colour = ("#1f4e79" if z > 20.0 else "#9dc3e6") if deposited else "none"
@@ -105,8 +112,8 @@ def fig2_plot(out, runs, plt):
     axes[-1, 0].set_xlabel(r"$x/r_p$ (x > 150 $r_p$ not shown)")
     fig.suptitle("Fig. 2(a): side views (deposited: dark z > Z/2, light z < Z/2; free: outlined)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(Path(out) / "fig2a.png", dpi=130)
-    write_csv(Path(out) / "fig2a.csv", ["kappa_q", "x_over_rp", "y_over_rp", "z_over_rp", "r_over_rp", "deposited"],
+    fig.savefig(Path(out) / f"fig2a{tag}.png", dpi=130)
+    write_csv(Path(out) / f"fig2a{tag}.csv", ["kappa_q", "x_over_rp", "y_over_rp", "z_over_rp", "r_over_rp", "deposited"],
               rows_a, f"Fig. 2(a): every particle at the end of the seed-{seeds[0]} runs")
 
     # The numbers the paper states about Fig. 2, per kappa_q, for docs/reproduction.md.
@@ -123,12 +130,12 @@ def fig2_plot(out, runs, plt):
                        " ".join(f"{s['clog_time_tilde']:.1f}" for s in clogged),
                        " ".join(str(s["n_star_at_clog"]) for s in clogged),
                        f"{statistics.mean(s['wall_s'] for s in mine):.0f}"])
-    write_csv(Path(out) / "fig2_numbers.csv",
+    write_csv(Path(out) / f"fig2_numbers{tag}.csv",
               ["kappa_q", "seeds", "k_over_k0_at_75_mean", "k_over_k0_at_75_sd", "k_over_k0_late_mean",
                "k_over_k0_late_sd", "clogged_runs", "clog_times_tilde", "n_star_at_clog", "wall_s_mean"], rows_n,
               f"Fig. 2: k/k0 at t~ = 75 and its mean over the last quarter of the window (t~ >= {0.75 * t_end:g}), "
               "mean and s.d. over seeds; clogged runs (nothing through the gap for 10 t~)")
-    print(f"fig2: wrote fig2a.png/csv, fig2c.png/csv, fig2_numbers.csv in {out}")
+    print(f"fig2{tag}: wrote fig2a{tag}.png/csv, fig2c{tag}.png/csv, fig2_numbers{tag}.csv in {out}")
 
 
 def sd(values):
@@ -151,7 +158,10 @@ def interpolate(series, grid):
     return values
 
 
-FIGURES = {"fig2": (fig2_runs, fig2_plot)}
+FIGURES = {
+    "fig2": (fig2_runs, fig2_plot),
+    "fig2_rp2.5": (lambda quick: fig2_runs(quick, 2.5), lambda out, runs, plt: fig2_plot(out, runs, plt, "_rp2.5")),
+}
 
 
 def main():
