@@ -99,7 +99,6 @@ class Campaign:
             return
         folder = self.folder(run)
         if self.finished(run):
-            self.record(run, "done")
             return
         folder.parent.mkdir(parents=True, exist_ok=True)
         command = [str(self.build / "bin" / "clog_clogging"), "--output", str(folder)] + run.arguments()
@@ -137,7 +136,8 @@ class Campaign:
         todo = [r for r in runs if not self.finished(r)]
         for r in runs:
             if self.finished(r):
-                self.record(r, "done")
+                summary = json.loads((self.folder(r) / "summary.json").read_text())
+                self.record(r, "done", f"{summary['wall_s']:.1f}")
         print(f"[campaign] {len(runs)} runs, {len(runs) - len(todo)} finished already, {len(todo)} to run "
               f"on {self.jobs} jobs", flush=True)
         previous = signal.signal(signal.SIGINT, lambda *_: self.stop.set())
