@@ -57,9 +57,8 @@ Options parse(int argc, char** argv) {
   Options o;
   clog::io::CommandLine cli("clog_bench_analysis", "Capture efficiency against the ARKODE tolerance, and the Voronoi "
                                                    "local volume fraction against N (CSV and plot data).");
-  cli.add("--out", o.out, "output folder").metavar("DIR");
+  clog::bench::add_common_options(cli, o.out, o.wait_idle);
   cli.add("--repeat", o.repeat, "repetitions of each timing (the median is kept)").range(1, 1000);
-  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
   cli.flag("--skip-capture", o.capture, "leave out the capture-efficiency sweep", false);
   clog::bench::parse_or_exit(cli, argc, argv);
   return o;

@@ -29,6 +29,12 @@
 
 namespace clog::bench {
 
+/// The options every benchmark has: its output folder and the wait for idle cores.
+inline void add_common_options(clog::io::CommandLine& cli, std::string& out, int& wait_idle) {
+  cli.add("--out", out, "output folder").metavar("DIR");
+  cli.add("--wait-idle", wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
+}
+
 /// Parses the command line with `cli` (clog::io::CommandLine, shared with every tool): --help
 /// prints the options and exits 0; a bad option prints "error: …" and exits 2.
 inline void parse_or_exit(clog::io::CommandLine& cli, int argc, char** argv) {

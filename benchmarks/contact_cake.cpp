@@ -92,11 +92,10 @@ Options parse(int argc, char** argv) {
                                                   "second against N and threads (compared with LAMMPS by run_contact.sh).");
   std::vector<double> sizes(o.sizes.begin(), o.sizes.end());
   cli.add("--n", sizes, "cake sizes (particles)").range(8, 1e8);
-  cli.add("--out", o.out, "output folder").metavar("DIR");
+  clog::bench::add_common_options(cli, o.out, o.wait_idle);
   cli.add("--threads", o.threads, "thread counts").range(1, 1024);
   cli.add("--steps", o.steps, "timed steps (0: at least 2e6 particle-steps and 100 steps)").range(0, 1e9);
   cli.add("--warmup", o.warmup, "untimed steps first (0: steps / 5)").range(0, 1e9);
-  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
   cli.add("--write-data", o.write_data, "write the cake as a LAMMPS data file ({n}: the size)").metavar("FILE");
   cli.flag("--data-only", o.data_only, "only write the data files, time nothing");
   clog::bench::parse_or_exit(cli, argc, argv);

@@ -82,10 +82,9 @@ Options parse(int argc, char** argv) {
   Options o;
   clog::io::CommandLine cli("clog_bench_field", "Field methods: time against N, and the price of accuracy "
                                                 "(error against time) of each method.");
-  cli.add("--out", o.out, "output folder").metavar("DIR");
+  clog::bench::add_common_options(cli, o.out, o.wait_idle);
   cli.add("--max-n", o.max_n, "largest number of charges").range(10, 1e8);
   cli.add("--max-seconds", o.max_seconds, "skip a method once one run takes longer than this").range(0.0, 86400).above(0.0);
-  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
   clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }

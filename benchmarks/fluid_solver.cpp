@@ -108,7 +108,7 @@ Options parse(int argc, char** argv) {
   Options o;
   clog::io::CommandLine cli("clog_bench_fluid", "The gas solver: a step of the paper's pore against the grid spacing "
                                                 "and threads, the pressure solve, the cylinder array against resolution.");
-  cli.add("--out", o.out, "output folder").metavar("DIR");
+  clog::bench::add_common_options(cli, o.out, o.wait_idle);
   cli.add("--spacings", o.spacings, "grid spacings, in r_p").range(0.25, 10);
   cli.add("--threads", o.threads, "thread counts").range(1, 1024);
   cli.add("--steps", o.steps, "timed steps").range(1, 100000);
@@ -120,7 +120,6 @@ Options parse(int argc, char** argv) {
   cli.flag("--no-cylinder", o.cylinder, "leave out the cylinder array", false);
   cli.flag("--steady", o.steady, "also time the steady state of the clean pore");
   cli.add("--steady-spacings", o.steady_spacings, "grid spacings of --steady, in r_p").range(0.25, 10);
-  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
   clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }

@@ -77,10 +77,9 @@ Options parse(int argc, char** argv) {
   double max_n = double(o.max_n), min_n = double(o.min_n);
   cli.add("--max-n", max_n, "largest number of particles").range(0, 1e9);
   cli.add("--min-n", min_n, "smallest number of particles").range(0, 1e9);
-  cli.add("--out", o.out, "output folder").metavar("DIR");
+  clog::bench::add_common_options(cli, o.out, o.wait_idle);
   cli.add("--reps", o.reps, "repetitions (0: automatic, more for small N)").range(0, 100000);
   cli.add("--threads", o.threads, "thread counts").range(1, 1024);
-  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
   clog::bench::parse_or_exit(cli, argc, argv);
   o.max_n = static_cast<std::size_t>(max_n);
   o.min_n = static_cast<std::size_t>(min_n);

@@ -49,8 +49,7 @@ Options parse(int argc, char** argv) {
   Options o;
   clog::io::CommandLine cli("clog_bench_restitution", "Accuracy of the effective restitution against the time step, "
                                                       "and its cost in wall time.");
-  cli.add("--out", o.out, "output folder").metavar("DIR");
-  cli.add("--wait-idle", o.wait_idle, "wait up to so many seconds for idle cores before each timing").range(0, 86400);
+  clog::bench::add_common_options(cli, o.out, o.wait_idle);
   clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }

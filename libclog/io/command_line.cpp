@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <system_error>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -265,6 +266,10 @@ const CommandLine::Option* CommandLine::find(std::string_view name) const {
   return nullptr;
 }
 
+CommandLine::Option* CommandLine::find(std::string_view name) {
+  return const_cast<Option*>(std::as_const(*this).find(name));
+}
+
 bool CommandLine::given(std::string_view name) const {
   const Option* o = find(name);
   if (!o) throw Error(fmt::format("{}: given() asks for the undeclared option {}", program_, name));
@@ -285,10 +290,10 @@ bool CommandLine::parse(int argc, const char* const* argv) {
       arg = arg.substr(0, eq);
       has_inline = true;
     }
-    const Option* found = find(arg);
+    Option* found = find(arg);
     if (!found)
       throw Error(fmt::format("{}: unknown option '{}' (run {} --help for the options)", program_, arg, program_));
-    Option& o = const_cast<Option&>(*found);
+    Option& o = *found;
     if (o.given_ && !o.list_)
       throw Error(fmt::format("{}: given twice (give each option once)", o.where_));
     std::vector<std::string_view> values;

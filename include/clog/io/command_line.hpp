@@ -109,6 +109,7 @@ class CommandLine {
  private:
   Option& declare(std::string name, std::string help, Option::Kind kind, int values, std::string shown_default);
   const Option* find(std::string_view name) const;
+  Option* find(std::string_view name);
   std::string program_, summary_;
   std::deque<Option> options_;  // a deque: add() hands out references that must stay valid
 };
