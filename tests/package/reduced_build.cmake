@@ -9,13 +9,7 @@ set(prefix ${WORK_DIR}/prefix)
 set(no_packages -DCMAKE_DISABLE_FIND_PACKAGE_FFTW3=ON -DCMAKE_DISABLE_FIND_PACKAGE_SUNDIALS=ON
                 -DCMAKE_DISABLE_FIND_PACKAGE_VoroPP=ON)
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message("${out}")
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
 
 # Unoptimised, without debug information: this test is about the build system, and -O0 halves
 # the compile time of the two modules.
