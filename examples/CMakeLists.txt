@@ -46,3 +46,9 @@ if(CLOG_BUILD_TESTS AND TARGET clog_clogging)
                    ${CMAKE_CURRENT_BINARY_DIR}/paper_pipeline)
   set_tests_properties(examples/paper_pipeline PROPERTIES LABELS examples TIMEOUT 600)
 endif()
+# The paper's fits (Figs. 3b, 4, 9a) recover known parameters from synthetic data, with honest errors.
+if(CLOG_BUILD_TESTS)
+  add_test(NAME examples/paper_fits
+           COMMAND bash -c "$(bash ${PROJECT_SOURCE_DIR}/scripts/python.sh) ${CMAKE_CURRENT_SOURCE_DIR}/10_paper/fits_test.py")
+  set_tests_properties(examples/paper_fits PROPERTIES LABELS examples TIMEOUT 120)
+endif()

@@ -17,6 +17,7 @@ packages=(
   catch2                             # unit tests (Catch2 v2)
   libbenchmark-dev                   # Google Benchmark for micro-benchmarks
   python3-matplotlib python3-numpy   # plots of examples and benchmarks
+  python3-scipy                      # the paper's fits with their errors (scipy.optimize.curve_fit: examples/10_paper/fits.py)
 )
 if [[ ${1:-} == --peers ]]; then
   packages+=(lammps)                 # neighbour-list reference for benchmarks/neighbor_vs_lammps

@@ -95,6 +95,8 @@ struct Parameters {
   double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
   double clog_window_tilde = 10.0;            // clogged: nothing through the gap for this long (t~)
   std::vector<int> snapshots;                 // N_dep at which to save the deposit and the gas (Figs. 6, 9)
+  int stop_at_deposit = 0;                    // --stop-at-deposit: end the run once N_dep reaches it (0: never)
+  bool stop_when_clogged = false;             // --stop-when-clogged: end the run once it is clogged
   double t_end_tilde = 120.0;                 // in r_f / U0: the window of the paper's Fig. 2
   int frames = 24;
   std::uint64_t seed = 1;
@@ -140,6 +142,8 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--checkpoint-every", p.checkpoint_minutes, "a checkpoint every so many minutes of wall time").range(0.1, 1e4);
   cli.flag("--overwrite", p.overwrite, "replace another run's output folder");
   cli.add("--snapshots", p.snapshots, "N_dep at which to save the deposit and the gas (0: the clean pore)").range(0, 1e6);
+  cli.add("--stop-at-deposit", p.stop_at_deposit, "end the run once N_dep reaches this (0: at --t-end)").range(0, 1e6);
+  cli.flag("--stop-when-clogged", p.stop_when_clogged, "end the run once it is clogged (see --clog-window)");
   cli.add("--frames", p.frames, "ParaView frames over the run").range(1, 10000);
   cli.add("--seed", p.seed, "seed of the inlet's random positions").range(0, 9e15);
   cli.add("--output", p.output, "output folder").metavar("DIR");
@@ -473,7 +477,9 @@ int main(int argc, char** argv) try {
     next_frame += frame_interval;
   };
   if (sim.time() >= next_frame - 0.5 * dt_p) write_frames();
-  // After every fluid step: the deposit, N*, snapshots, ΔP, the series row, progress, checkpoints.
+  // After every fluid step: the deposit, N*, snapshots, ΔP, the series row, progress, checkpoints,
+  // and the early ends of --stop-at-deposit and --stop-when-clogged.
+  std::string stopped_early;  // why the run ended before t_end (empty: it did not)
   auto observe = [&](const coupling::CoupledStepReport& report) {
     last_dt_f = report.fluid_time_step;
     deposited = deposit.mark(sim.particles(), domain, *sim.neighbors(), sim.walls(), 0.01 * par.U0);
@@ -502,9 +508,13 @@ int main(int argc, char** argv) try {
       write_checkpoint();
       last_checkpoint = std::chrono::steady_clock::now();
     }
-    return !stop.requested();
+    if (par.stop_at_deposit > 0 && deposited >= std::size_t(par.stop_at_deposit))
+      stopped_early = fmt::format("N_dep = {} reached --stop-at-deposit {}", deposited, par.stop_at_deposit);
+    else if (par.stop_when_clogged && monitor.clogged())
+      stopped_early = "clogged (--stop-when-clogged)";
+    return stopped_early.empty() && !stop.requested();
   };
-  if (!runner.run_until(t_end, observe)) {
+  if (!runner.run_until(t_end, observe) && stopped_early.empty()) {
     write_checkpoint();
     progress.finish(sim.time(), sim.step_count());
     std::fprintf(stderr,
@@ -515,6 +525,8 @@ int main(int argc, char** argv) try {
     return stop.exit_status();
   }
   progress.finish(sim.time(), sim.step_count());
+  if (!stopped_early.empty())
+    fmt::print("  stopped at t~ = {:.2f}: {}\n", sim.time() / par.time_unit(), stopped_early);
   particle_frames.write(sim.particles(), sim.time());
   gas_frames.write(gas, sim.time());
   series.flush();
