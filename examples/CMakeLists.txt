@@ -40,7 +40,7 @@ endif()
 
 # The paper's campaign pipeline (examples/10_paper) end to end on tiny windows: runs, manifest,
 # summaries, plots (about a minute).
-if(CLOG_BUILD_TESTS AND TARGET clog_clogging)
+if(CLOG_BUILD_TESTS AND TARGET clog_clogging AND TARGET clog_capture AND TARGET clog_voronoi)
   add_test(NAME examples/paper_pipeline
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/10_paper/pipeline_test.sh ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/paper_pipeline)

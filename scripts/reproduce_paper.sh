@@ -25,5 +25,5 @@ while (($#)); do
   esac
 done
 bash scripts/setup.sh
-CLOG_BUILD_TARGETS=clog_clogging bash scripts/build.sh
+CLOG_BUILD_TARGETS="clog_clogging clog_capture clog_voronoi" bash scripts/build.sh
 exec "$(bash scripts/python.sh)" examples/10_paper/paper.py run --jobs "$jobs" "${args[@]}"

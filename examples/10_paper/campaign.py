@@ -2,7 +2,7 @@
 """The campaign engine of the paper's reproduction (examples/10_paper): a table of runs, a manifest,
 parallel execution over the cores, resumption, and the small summary each finished run leaves.
 
-A run is one call of a libclog tool (clog_clogging for the scenes) with its own folder. The engine
+A run is one call of clog_clogging (the scene) with its own folder. The engine
   - skips a run whose folder holds summary.json (finished);
   - restarts an interrupted clogging run from its checkpoint (final.ckpt, written every
     --checkpoint-every minutes and on SIGINT/SIGTERM), and starts the others afresh;
@@ -12,6 +12,9 @@ A run is one call of a libclog tool (clog_clogging for the scenes) with its own 
     frames), so that the folder can be committed (the gas snapshots, .gas, are git-ignored);
   - keeps manifest.csv (run id, figure, parameters, seed, status, wall time, folder) up to date,
     rewritten atomically after every change.
+A measurement is one call of a measuring tool (clog_capture, clog_voronoi) on a finished run's
+snapshots; its small result (a CSV the figures read) is written atomically, so a measurement whose
+result exists is skipped and one whose snapshot is missing waits for its run.
 Standard library only (matplotlib is needed by the figures, not here).
 """
 import csv
@@ -31,8 +34,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
 from clog_vtk import read_series  # noqa: E402
 
-MANIFEST_COLUMNS = ["run_id", "figure", "kappa_q", "particle_radius_um", "adhesion", "t_end", "seed", "status",
-                    "wall_s", "folder"]
+MANIFEST_COLUMNS = ["run_id", "figure", "kappa_q", "particle_radius_um", "adhesion", "t_end", "seed", "options",
+                    "status", "wall_s", "folder"]
 KEPT = {"series.csv", "summary.json", "final_particles.csv", "run.log", "run.txt"}
 
 
@@ -52,6 +55,18 @@ class Run:
         return ["--kappa-q", f"{self.kappa_q:g}", "--seed", str(self.seed), "--t-end", f"{self.t_end:g}",
                 "--particle-radius", f"{self.particle_radius_um:g}", "--adhesion-parameter", f"{self.adhesion:g}",
                 "--frames", "1", "--quiet", "--checkpoint-every", "5"] + self.extra
+
+
+PAPER_RADIUS_UM = 2.5  # the size of the paper's main case (Figs. 2, 3a, 5-9): docs/reproduction.md, "Results"
+
+
+def scene_run(figure, kappa_q, seed, t_end, radius_um=1.0, adhesion=480.0, extra=()):
+    """The campaign's run of the scene at these parameters, under its one id: figures that need the
+    same run (Fig. 2's and Fig. 3's kappa_q = 0.079, say) share it."""
+    size = "" if radius_um == 1.0 else f"rp{radius_um:g}_"
+    stickiness = "" if adhesion == 480.0 else f"ad{adhesion:g}_"
+    return Run(run_id=f"{size}{stickiness}k{kappa_q:g}_s{seed}", figures=[figure], kappa_q=kappa_q, seed=seed,
+               t_end=t_end, particle_radius_um=radius_um, adhesion=adhesion, extra=list(extra))
 
 
 class Campaign:
@@ -76,6 +91,7 @@ class Campaign:
             row.update({"run_id": run.run_id, "figure": " ".join(sorted(set(run.figures) | set(row.get("figure", "").split()))),
                         "kappa_q": f"{run.kappa_q:g}", "particle_radius_um": f"{run.particle_radius_um:g}",
                         "adhesion": f"{run.adhesion:g}", "t_end": f"{run.t_end:g}", "seed": str(run.seed),
+                        "options": " ".join(run.extra),
                         "status": status, "wall_s": wall or row.get("wall_s", ""),
                         "folder": str(self.folder(run).relative_to(self.out))})
             self.rows[run.run_id] = row
@@ -154,6 +170,59 @@ class Campaign:
             sys.exit(f"[campaign] failed runs: {' '.join(failed)} (see their .log.part files)")
 
 
+@dataclass
+class Measurement:
+    """One call of a measuring tool: `command` (its first word a tool of the build's bin/, `{raw}`
+    standing for a scratch file the tool writes), the snapshot files it needs, and `reduce`, which
+    turns the scratch file into the rows of `output` (a small CSV: header, then rows)."""
+    output: Path
+    command: list
+    inputs: list
+    reduce: object  # callable(raw path) -> (header, rows)
+    comment: str = ""
+
+
+def measure(build, m):
+    """Runs one measurement unless its result exists; False when a snapshot it needs is missing."""
+    if m.output.exists():
+        return True
+    if not all(Path(i).exists() for i in m.inputs):
+        return False
+    m.output.parent.mkdir(parents=True, exist_ok=True)
+    raw = m.output.with_name(m.output.name + ".raw.part")
+    command = [str(Path(build) / "bin" / m.command[0])] + [str(a).replace("{raw}", str(raw)) for a in m.command[1:]]
+    result = subprocess.run(command, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    if result.returncode != 0:
+        raise SystemExit(f"campaign: measurement failed ({' '.join(command)}):\n{result.stdout}{result.stderr}")
+    header, rows = m.reduce(raw)
+    temporary = m.output.with_name(m.output.name + ".tmp")
+    with open(temporary, "w", newline="") as f:
+        f.write(f"# {m.comment or ' '.join(m.command)}\n")
+        writer = csv.writer(f)
+        writer.writerow(header)
+        writer.writerows(rows)
+    os.replace(temporary, m.output)
+    raw.unlink(missing_ok=True)
+    return True
+
+
+def measure_all(build, measurements, jobs):
+    """Every measurement whose inputs exist, `jobs` at once, in passes until none can be made (a
+    measurement may need another's result); prints how many wait for their runs."""
+    unique = {str(m.output): m for m in measurements}
+    todo = [m for m in unique.values() if not m.output.exists()]
+    made = 0
+    while todo:
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            done = list(pool.map(lambda m: measure(build, m), todo))
+        if not any(done):
+            break
+        made += done.count(True)
+        todo = [m for m, d in zip(todo, done) if not d]
+    print(f"[campaign] {len(unique)} measurements, {len(unique) - made - len(todo)} made already, {made} made now"
+          + (f", {len(todo)} waiting for their runs' snapshots" if todo else ""), flush=True)
+
+
 def part_log(folder):
     """The log of a run while it is not finished (beside its folder, which --overwrite may empty)."""
     return folder.parent / (folder.name + ".log.part")
@@ -167,12 +236,15 @@ def summarise(run, folder, wall):
     if not counts:
         raise SystemExit(f"campaign: no end-of-run line in {folder / 'run.log'}")
     clog = re.search(r"clogged at t~ = ([0-9.]+) \(N\* = (\d+), N_dep = (\d+)\)", log)
+    early = re.search(r"stopped at t~ = ([0-9.]+): (.*)", log)  # --stop-at-deposit, --stop-when-clogged
     summary = {"run_id": run.run_id, "kappa_q": run.kappa_q, "seed": run.seed, "t_end": run.t_end,
                "particle_radius_um": run.particle_radius_um, "adhesion": run.adhesion, "wall_s": round(wall, 1),
                "injected": int(counts[1]), "deposited": int(counts[2]), "n_star": int(counts[3]),
                "passed_outlet": int(counts[4]), "in_domain": int(counts[5]), "k_over_k0": float(counts[6]),
                "clogged": bool(clog), "clog_time_tilde": float(clog[1]) if clog else None,
-               "n_star_at_clog": int(clog[2]) if clog else None, "n_dep_at_clog": int(clog[3]) if clog else None}
+               "n_star_at_clog": int(clog[2]) if clog else None, "n_dep_at_clog": int(clog[3]) if clog else None,
+               "options": run.extra, "stopped_at_tilde": float(early[1]) if early else None,
+               "stopped_because": early[2] if early else None}
     time_s, last = read_series(folder / "particles.pvd")[-1]
     with open(folder / "final_particles.csv", "w") as f:
         f.write(f"# the last particle frame of {run.run_id}, t = {time_s:.6g} s (SI)\nx,y,z,r,flags\n")
@@ -204,6 +276,14 @@ def thin_series(path):
     temporary = path.with_suffix(".csv.tmp")
     temporary.write_text("".join(comments) + note + header + "".join(kept))
     os.replace(temporary, path)
+
+
+def clean_pore(folder):
+    """(dP0 in Pa, P0* = dP0/(rho_f U0^2)) of a finished run, from its log's gas line."""
+    found = re.search(r"dP0 = ([0-9.]+) Pa .*P0\* = dP0/\(rho_f U0\^2\) = ([0-9.]+)", (Path(folder) / "run.log").read_text())
+    if not found:
+        raise SystemExit(f"campaign: no clean-pore line in {Path(folder) / 'run.log'}")
+    return float(found[1]), float(found[2])
 
 
 def load_summaries(out, runs):
