@@ -43,7 +43,7 @@ class Plan:
 
 FULL = Plan(snapshots=(0, 100, 200, 300, 400, 500, 600, 700, 800, 1000, 1250, 1500),
             series1_ndep=(0, 100, 200, 300, 400, 500, 600, 700, 800), fig8_ndep=(500, 1000, 1500), fig5_ndep=400,
-            t_max=600.0, radius_um=campaign.PAPER_RADIUS_UM)
+            t_max=300.0, radius_um=campaign.PAPER_RADIUS_UM)
 QUICK = Plan(snapshots=(0, 10, 20, 30), series1_ndep=(0, 10, 20, 30), fig8_ndep=(10, 20, 30), fig5_ndep=20,
              t_max=80.0, radius_um=1.0)
 
