@@ -18,8 +18,10 @@
 //        [--box XMIN XMAX YMIN YMAX ZMIN ZMAX] [--periodic none|yz|xyz]
 //        [--fiber X Y RADIUS]   (a fiber along z through (X, Y), e.g. the paper's fiber)
 //        [--quadrature N]       (points per axis measuring cell parts inside a fiber; 4…256, default 32)
-// Input: CSV with header x,y,z,r (SI, any column order). Output: CSV with header phi_local, one
-// row per input particle in input order, written atomically.
+// Input: CSV with header x,y,z,r (SI, any column order). Output: CSV with header
+// phi_local,reaches_box, one row per input particle in input order, written atomically;
+// reaches_box is 1 for a cell with a face on the box along an open axis (a particle on the free
+// surface of its deposit, owning the gas out to the box), 0 inside.
 // =================================================================================================
 
 #include <algorithm>
@@ -32,7 +34,7 @@
 
 #include <fmt/format.h>
 
-#include <clog/analysis.hpp>  // voronoi_cell_volumes, local_volume_fraction, histogram
+#include <clog/analysis.hpp>  // voronoi_cells, volume_fraction_histogram
 #include <clog/core.hpp>      // Domain, Error
 #include <clog/io.hpp>        // CommandLine, CsvTable, write_file_atomically
 
@@ -135,25 +137,33 @@ int main(int argc, char** argv) try {
   analysis::VoronoiOptions vo;
   vo.fiber_quadrature = o.quadrature;
   if (o.fiber) vo.fibers.push_back({Vec3(o.fiber_x, o.fiber_y, 0.0), Vec3(0, 0, 1), o.fiber_radius});
-  const auto phi = analysis::local_volume_fraction(domain, s.x, s.r, vo);
+  const analysis::VoronoiCells cells = analysis::voronoi_cells(domain, s.x, s.r, vo);
+  std::vector<double> phi(cells.volume.size()), inside;  // φ_L = V_p / W_i (Sec. III D)
+  for (std::size_t i = 0; i < phi.size(); ++i) {
+    phi[i] = cells.volume[i] > 0.0 ? 4.0 / 3.0 * units::pi * std::pow(s.r[i], 3) / cells.volume[i] : INFINITY;
+    if (!cells.reaches_box[i]) inside.push_back(phi[i]);
+  }
 
   // Step 4: the output, written atomically (no half-written file on failure).
-  std::string text = "phi_local\n";
-  for (double p : phi) text += fmt::format("{:.17g}\n", p);
+  std::string text = "phi_local,reaches_box\n";
+  for (std::size_t i = 0; i < phi.size(); ++i) text += fmt::format("{:.17g},{}\n", phi[i], int(cells.reaches_box[i]));
   io::write_file_atomically(o.output, text);
 
-  // Step 5: the distribution of Fig. 8a on stderr.
+  // Step 5: the distribution of Fig. 8a on stderr, of every sphere and of those inside.
   const auto h = analysis::volume_fraction_histogram(phi, 0.1);
+  const auto h_inside = analysis::volume_fraction_histogram(inside, 0.1);
   std::fprintf(stderr, "clog_voronoi: %zu particles, box %s, periodic %s%s\n", phi.size(),
                fmt::format("[{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}]", domain.lo()[0],
                            domain.hi()[0], domain.lo()[1], domain.hi()[1], domain.lo()[2],
                            domain.hi()[2]).c_str(),
                o.periodic.c_str(), o.fiber ? ", one fiber" : "");
-  std::fprintf(stderr, "  phi_local     count  fraction\n");
+  std::fprintf(stderr, "  phi_local     count  fraction   inside: count  fraction\n");
   for (std::size_t k = 0; k < h.counts.size(); ++k)
-    std::fprintf(stderr, "  [%.1f, %.1f%c  %6zu  %8.4f\n", double(k) * h.bin_width, double(k + 1) * h.bin_width,
-                 k + 1 == h.counts.size() ? ']' : ')', h.counts[k], h.fraction(k));
-  std::fprintf(stderr, "  mean phi_local = %.4f\n", h.mean);
+    std::fprintf(stderr, "  [%.1f, %.1f%c  %6zu  %8.4f           %6zu  %8.4f\n", double(k) * h.bin_width,
+                 double(k + 1) * h.bin_width, k + 1 == h.counts.size() ? ']' : ')', h.counts[k], h.fraction(k),
+                 h_inside.counts[k], h_inside.fraction(k));
+  std::fprintf(stderr, "  mean phi_local = %.4f; inside (%zu of %zu cells do not reach the box along an open axis): %.4f\n",
+               h.mean, inside.size(), phi.size(), h_inside.mean);
   const auto empty = std::size_t(std::count_if(phi.begin(), phi.end(), [](double p) { return std::isinf(p); }));
   if (empty)  // a sphere swallowed by a larger overlapping one (voronoi.hpp)
     std::fprintf(stderr, "  warning: %zu spheres have an empty power cell (phi_local = inf, left out of the mean): "

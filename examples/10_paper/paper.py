@@ -2,12 +2,14 @@
 """The paper's figures from one command: the runs of each figure, then its PNG and the CSV of exactly
 what the PNG shows (examples/10_paper/README.md; scripts/reproduce_paper.sh calls this).
 
-    paper.py run    [--only fig2,...] [--quick] [--jobs N] [--out DIR] [--build DIR] [--window T]
-    paper.py plot   [--only fig2,...] [--quick] [--out DIR]
-    paper.py status [--out DIR]
+    paper.py run     [--only fig2,...] [--quick] [--jobs N] [--out DIR] [--build DIR] [--window T]
+    paper.py measure [--only fig2,...] [--quick] [--jobs N] [--out DIR] [--build DIR]
+    paper.py plot    [--only fig2,...] [--quick] [--out DIR]
+    paper.py status  [--out DIR]
 
 run executes the runs the figures need (campaign.py: parallel, resumable, a manifest), then the
-measurements on their snapshots, then draws the figures. --quick: fewer seeds and shorter windows,
+measurements on their snapshots, then draws the figures; measure makes the measurements that the
+finished runs allow and draws (it starts no run: safe beside a running campaign). --quick: fewer seeds and shorter windows,
 to show the pipeline working. The figures (--only):
   fig2        Fig. 2(a, c): side views at t~ = 120, k/k0 against t~, kappa_q = 0, 0.079, 0.14 (fig2.py)
   fig2_rp2.5  the same at r_p = 2.5 um, the size Fig. 2's Re = 0.087 points to
@@ -44,7 +46,7 @@ FIGURES = {  # name: (its runs, its measurements on their snapshots, its plot)
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("command", choices=["run", "plot", "status"])
+    parser.add_argument("command", choices=["run", "measure", "plot", "status"])
     parser.add_argument("--only", default=",".join(FIGURES), help="comma-separated figures (default: all)")
     parser.add_argument("--quick", action="store_true", help="fewer seeds, shorter windows")
     parser.add_argument("--jobs", type=int, default=2, help="runs at once (one core each)")
@@ -79,6 +81,7 @@ def main():
         return
     if a.command == "run":
         campaign.Campaign(out, a.build, a.jobs).run_all(list(runs.values()))
+    if a.command in ("run", "measure"):
         measurements = [m for f in figures if FIGURES[f][1] for m in FIGURES[f][1](out, a.quick)]
         if measurements:
             campaign.measure_all(a.build, measurements, a.jobs)

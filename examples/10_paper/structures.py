@@ -289,14 +289,22 @@ def voronoi_measurement(out, run, n_dep):
 
 
 def histogram(raw):
-    """phi_L per particle -> the counts in bins of 0.1 (Fig. 8a), the mean (finite cells) and the count."""
+    """phi_L per particle -> the counts in bins of 0.1 (Fig. 8a) and the mean (finite cells), of every
+    deposited particle and of those inside the deposit (cells that do not reach the inlet or outlet
+    plane: clog_voronoi's reaches_box)."""
     with open(raw) as f:
-        phi = [float(r["phi_local"]) for r in csv.DictReader(f)]
-    finite = [p for p in phi if p != float("inf")]
-    counts = [sum(BINS[i] <= p < BINS[i + 1] or (i == 9 and p == 1.0) for p in finite) for i in range(10)]
-    return (["bin_low", "bin_high", "count", "particles", "mean_phi_local"],
-            [[f"{BINS[i]:.1f}", f"{BINS[i + 1]:.1f}", counts[i], len(finite),
-              f"{statistics.mean(finite):.4f}" if finite else ""] for i in range(10)])
+        cells = [(float(r["phi_local"]), r["reaches_box"] == "1") for r in csv.DictReader(f)]
+    groups = {"all": [p for p, _ in cells if p != float("inf")],
+              "inside": [p for p, surface in cells if p != float("inf") and not surface]}
+    def counts(phi):
+        return [sum(BINS[i] <= p < BINS[i + 1] or (i == 9 and p >= 1.0) for p in phi) for i in range(10)]
+    def mean(phi):
+        return f"{statistics.mean(phi):.4f}" if phi else ""
+    c_all, c_in = counts(groups["all"]), counts(groups["inside"])
+    return (["bin_low", "bin_high", "count", "count_inside", "particles", "particles_inside", "mean_phi_local",
+             "mean_phi_local_inside"],
+            [[f"{BINS[i]:.1f}", f"{BINS[i + 1]:.1f}", c_all[i], c_in[i], len(groups["all"]), len(groups["inside"]),
+              mean(groups["all"]), mean(groups["inside"])] for i in range(10)])
 
 
 def voronoi_measurements(out, quick):
@@ -316,24 +324,28 @@ def voronoi_plot(out, quick, plt):
                 continue
             with open(path) as f:
                 table = list(csv.DictReader(line for line in f if not line.startswith("#")))
-            total = int(table[0]["particles"])
-            if not total:
+            total, inside = int(table[0]["particles"]), int(table[0]["particles_inside"])
+            if not inside:
                 continue
-            mean = float(table[0]["mean_phi_local"])
-            fractions = [int(r["count"]) / total for r in table]
-            ax.plot([b + 0.05 for b in BINS[:-1]], fractions, "o-", ms=3, color=f"C{j}", label=f"N_dep = {n}")
+            mean = float(table[0]["mean_phi_local_inside"])
+            fractions = [int(r["count_inside"]) / inside for r in table]
+            ax.plot([b + 0.05 for b in BINS[:-1]], fractions, "o-", ms=3, color=f"C{j}",
+                    label=f"N_dep = {n} ({inside} of {total} inside)")
             ax.axvline(mean, color=f"C{j}", ls="--", lw=0.8)
-            rows += [[f"{ad:g}", f"{k:g}", n, r["bin_low"], r["bin_high"], r["count"], f"{int(r['count']) / total:.4f}",
-                      f"{mean:.4f}"] for r in table]
+            rows += [[f"{ad:g}", f"{k:g}", n, r["bin_low"], r["bin_high"], r["count_inside"], f"{int(r['count_inside']) / inside:.4f}",
+                      f"{mean:.4f}", r["count"], r["mean_phi_local"]] for r in table]
         ax.set_title(rf"Ad = {ad:g}, $\kappa_q$ = {k:g}", fontsize=9)
         ax.legend(fontsize=6)
     for ax in axes[-1]:
         ax.set_xlabel(r"$\phi_L$ (bins of 0.1; dashed: mean)")
     for ax in axes[:, 0]:
         ax.set_ylabel("fraction of the deposit")
-    fig.suptitle("Fig. 8(a): local volume fraction of the deposited particles (radical Voronoi, fiber cut out)", fontsize=9)
+    fig.suptitle("Fig. 8(a): local volume fraction of the deposited particles inside the deposit "
+                 "(radical Voronoi, fiber cut out; cells reaching the inlet or outlet plane left out)", fontsize=9)
     fig.tight_layout()
     fig.savefig(out / "fig8.png", dpi=130)
-    write_csv(out / "fig8.csv", ["adhesion", "kappa_q", "n_dep", "bin_low", "bin_high", "count", "fraction", "mean_phi_local"],
-              rows, "Fig. 8(a): phi_L histograms of the deposit at three N_dep, the mean over the finite cells")
+    write_csv(out / "fig8.csv", ["adhesion", "kappa_q", "n_dep", "bin_low", "bin_high", "count_inside", "fraction_inside",
+                                 "mean_phi_local_inside", "count_all", "mean_phi_local_all"],
+              rows, "Fig. 8(a): phi_L histograms of the deposit at three N_dep (inside the deposit; and of every deposited "
+                    "particle), the means over the finite cells")
     print(f"fig8: wrote fig8.png/csv in {out}")

@@ -56,7 +56,7 @@ Vec3 radial(const FiberImage& f, const Vec3& y) {
 }
 
 // Largest distance of a vertex of the cell from its particle.
-double cell_reach(voro::voronoicell& c) {
+double cell_reach(voro::voronoicell_base& c) {
   std::vector<double> v;
   c.vertices(v);
   double r2 = 0.0;
@@ -67,7 +67,7 @@ double cell_reach(voro::voronoicell& c) {
 
 // Volume of (cell ∩ fiber) by the midpoint rule on n³ points over the cell's bounding box; `x`
 // is the particle centre (the cell's vertices are relative to it).
-double volume_inside_fiber(voro::voronoicell& c, const Vec3& x, const FiberImage& f, int n) {
+double volume_inside_fiber(voro::voronoicell_base& c, const Vec3& x, const FiberImage& f, int n) {
   std::vector<double> v, normals;
   std::vector<int> faces;
   c.vertices(v);
@@ -122,8 +122,8 @@ void require_distinct_centres(const std::vector<Vec3>& y) {
 
 }  // namespace
 
-std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const Vec3> x,
-                                         std::span<const double> r, const VoronoiOptions& o) {
+VoronoiCells voronoi_cells(const Domain& domain, std::span<const Vec3> x, std::span<const double> r,
+                           const VoronoiOptions& o) {
   if (x.size() != r.size())
     throw Error(fmt::format("voronoi_cell_volumes: {} radii for {} positions (valid: as many)",
                             r.size(), x.size()));
@@ -131,8 +131,8 @@ std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const V
     throw_out_of_range("voronoi_cell_volumes", "fiber_quadrature", o.fiber_quadrature,
                        "fiber_quadrature >= 4");
   const std::size_t n = x.size();
-  std::vector<double> volume(n, 0.0);
-  if (n == 0) return volume;
+  VoronoiCells cells{std::vector<double>(n, 0.0), std::vector<unsigned char>(n, 0)};
+  if (n == 0) return cells;
   // voro++ works with absolute tolerances (1e-11 on vertex–plane tests, config.hh), so it is given
   // lengths in units of s = (V_box/N)^{1/3} (the mean spacing), measured from the box's lower corner.
   const double s = std::cbrt(domain.volume() / double(n));
@@ -173,7 +173,9 @@ std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const V
 
   const double s3 = s * s * s;
   voro::c_loop_all loop(con);
-  voro::voronoicell cell;
+  voro::voronoicell_neighbor cell;  // tracks which face is which: voro++ numbers the box faces −1 … −6
+  constexpr int fiber_plane = -7;    // the id of the cut through a fiber axis
+  std::vector<int> neighbours;
   if (loop.start()) do {
       if (!con.compute_cell(cell, loop)) continue;
       const int id = loop.pid();
@@ -188,16 +190,25 @@ std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const V
         if (D - f.radius >= cell_reach(cell)) continue;  // the cell does not reach the fiber
         // Keep the side of the plane through the axis that faces the particle: p·(−n) < D.
         const Vec3 back = -2.0 * rad;
-        if (!cell.plane(back[0], back[1], back[2])) {  // cannot happen for a centre outside
+        if (!cell.nplane(back[0], back[1], back[2], fiber_plane)) {  // cannot happen for a centre outside
           empty = true;
           break;
         }
         if (D - f.radius < cell_reach(cell))
           cut_away += volume_inside_fiber(cell, p, f, o.fiber_quadrature);
       }
-      volume[std::size_t(id)] = empty ? 0.0 : std::max(cell.volume() - cut_away, 0.0) * s3;
+      cells.volume[std::size_t(id)] = empty ? 0.0 : std::max(cell.volume() - cut_away, 0.0) * s3;
+      cell.neighbors(neighbours);
+      cells.reaches_box[std::size_t(id)] = !empty && std::any_of(neighbours.begin(), neighbours.end(), [](int j) {
+        return j < 0 && j != fiber_plane;  // a box face (periodic axes have none)
+      });
     } while (loop.inc());
-  return volume;
+  return cells;
+}
+
+std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const Vec3> x,
+                                         std::span<const double> r, const VoronoiOptions& o) {
+  return voronoi_cells(domain, x, r, o).volume;
 }
 
 std::vector<double> local_volume_fraction(const Domain& domain, std::span<const Vec3> x,

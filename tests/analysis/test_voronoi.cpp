@@ -58,6 +58,40 @@ TEST_CASE("cubic lattices give their packing fraction for every particle") {
   }
 }
 
+TEST_CASE("cells on a deposit's free surface are the ones that reach the box") {
+  // A slab of 4 simple-cubic layers (spacing a, r = a/4) in x from 2a to 5a, in a box open in x
+  // from 0 to 8a and periodic in y, z: the two outer layers own the gas out to the x faces
+  // (reaches_box), the two inner ones are interior, each cell an a-cube (W = a³, exact geometry;
+  // 1e-9 is voro++'s round-off).
+  const double a = 2e-6;
+  std::vector<Vec3> x;
+  for (int i = 2; i <= 5; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) x.push_back(a * Vec3(i + 0.5, j + 0.5, k + 0.5));
+  const std::vector<double> r(x.size(), a / 4);
+  const Domain open_x(Vec3::Zero(), Vec3(8 * a, 4 * a, 4 * a), {false, true, true});
+  const VoronoiCells cells = voronoi_cells(open_x, x, r);
+  REQUIRE(cells.volume.size() == x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const bool outer_layer = x[i][0] < 3 * a || x[i][0] > 5 * a;
+    CHECK(bool(cells.reaches_box[i]) == outer_layer);
+    if (!outer_layer) CHECK(cells.volume[i] == Approx(a * a * a).epsilon(1e-9));
+  }
+  // Periodic in x too, with a fiber in the gap between the slab and its image: the fiber's cut
+  // planes (they take space from the outer cells: the cells sum to less than the box minus the
+  // fiber) are not box faces, so no cell reaches the box.
+  const Domain periodic(Vec3::Zero(), Vec3(8 * a, 4 * a, 4 * a), {true, true, true});
+  VoronoiOptions o;
+  o.fibers.push_back({Vec3(7.5 * a, 2 * a, 0.0), Vec3(0, 0, 1), 0.25 * a});
+  const VoronoiCells cut = voronoi_cells(periodic, x, r, o);
+  double total = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    CHECK(cut.reaches_box[i] == 0);
+    total += cut.volume[i];
+  }
+  CHECK(total < 0.99 * (periodic.volume() - pi * 0.0625 * a * a * 4 * a));
+}
+
 TEST_CASE("radical cells of a random polydisperse periodic set tile the box") {
   // Power cells partition space: Σ W_i = box volume to round-off (1e-10 relative), in periodic
   // and in bounded (walled) boxes alike. For disjoint spheres each sphere lies inside its own power

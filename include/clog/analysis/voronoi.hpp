@@ -29,6 +29,20 @@ struct VoronoiOptions {
   int fiber_quadrature = 32;
 };
 
+/// The cells of the radical Voronoi tessellation: their volumes, and which reach the box.
+struct VoronoiCells {
+  std::vector<double> volume;  ///< W_i, m³ (as voronoi_cell_volumes)
+  /// 1 where the cell has a face on the box along an open axis: the particle is on the free
+  /// surface of its deposit and owns the gas out to the box (the inlet or outlet plane of the
+  /// paper's scene), so its φ_L describes the void, not the deposit; 0 inside the deposit.
+  std::vector<unsigned char> reaches_box;
+};
+
+/// The cells of spheres (x_i, r_i) in the domain, with the rules and checks of
+/// voronoi_cell_volumes() below.
+VoronoiCells voronoi_cells(const Domain& domain, std::span<const Vec3> position, std::span<const double> radius,
+                           const VoronoiOptions& options = {});
+
 /// Cell volumes W_i (m³) of the radical Voronoi tessellation of spheres (x_i, r_i) in the domain.
 ///
 /// - Periodic axes of the domain are periodic for the tessellation (voro++ container_poly);
