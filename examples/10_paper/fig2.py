@@ -10,6 +10,7 @@ from tables import interpolate, sd, write_csv
 FLAG_DEPOSITED = 2
 
 FIG2_KAPPAS = (0.0, 0.079, 0.14)
+RADII_UM = (1.0, 2.5)  # the default scene's size and the paper's (fig2 and fig2_rp2.5)
 
 
 def fig2_runs(quick, radius_um=1.0):

@@ -18,10 +18,12 @@ import statistics
 from pathlib import Path
 
 import campaign
+import fig2
 import fits
 from tables import sd, write_csv
 
-RADII_UM = (1.0, 2.5, 3.0, 5.0)  # St = 0.31, 0.78, 0.93, 1.55 (docs/reproduction.md, "cases")
+RADII_UM = (2.5, 1.0, 5.0, 3.0)  # St = 0.78, 0.31, 1.55, 0.93 (docs/reproduction.md, "cases"), in the order run:
+                                 # the paper's size first (Fig. 3a), then the widest spread of St (Fig. 4)
 KAPPAS = (0.0, 0.035, 0.079, 0.107, 0.14, 0.2)
 MORE_KAPPAS = {1.0: (0.28,)}     # r_p = 1 um still clogs at 0.14 (Fig. 2)
 SEEDS = (1, 2, 3)
@@ -34,10 +36,15 @@ def stokes_number(radius_um):
 
 
 def kappa_runs(quick):
+    """The runs of the series. Those that are Fig. 2's (its kappa_q at its sizes) run to t~ = 120 as
+    Fig. 2 needs them; the others stop once clogged (--stop-when-clogged: N* and the clogging
+    instant are known then, and the piling up after a clog is the costliest part of a run)."""
     if quick:
         return [campaign.scene_run("fig3", k, s, QUICK["t_end"], r)
                 for r in QUICK["radii"] for s in QUICK["seeds"] for k in QUICK["kappas"]]
-    return [campaign.scene_run("fig3", k, s, 120.0, r)
+    def extra(r, k):
+        return [] if r in fig2.RADII_UM and k in fig2.FIG2_KAPPAS else ["--stop-when-clogged"]
+    return [campaign.scene_run("fig3", k, s, 120.0, r, extra=extra(r, k))
             for r in RADII_UM for s in SEEDS for k in KAPPAS + MORE_KAPPAS.get(r, ())]
 
 
@@ -89,7 +96,7 @@ def kappa_plot(out, runs, plt, quick=False):
         print("fig3: no finished runs yet")
         return
     out = Path(out)
-    radii = sorted({r.particle_radius_um for r in runs})
+    radii = sorted({r.particle_radius_um for r in runs})  # the plots go by St
     main = campaign.PAPER_RADIUS_UM if campaign.PAPER_RADIUS_UM in radii else radii[0]
     per_size = {r: transition(done, r) for r in radii}
 

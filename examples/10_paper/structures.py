@@ -42,7 +42,7 @@ class Plan:
 
 
 FULL = Plan(snapshots=(0, 100, 200, 300, 400, 500, 600, 700, 800, 1000, 1250, 1500),
-            series1_ndep=(0, 100, 200, 300, 400, 500, 600, 700, 800), fig8_ndep=(500, 1000, 1500), fig5_ndep=400,
+            series1_ndep=(0, 100, 200, 300, 400, 500, 600, 700, 800), fig8_ndep=(500, 1000, 1500), fig5_ndep=200,
             t_max=300.0, radius_um=campaign.PAPER_RADIUS_UM)
 QUICK = Plan(snapshots=(0, 10, 20, 30), series1_ndep=(0, 10, 20, 30), fig8_ndep=(10, 20, 30), fig5_ndep=20,
              t_max=80.0, radius_um=1.0)
@@ -243,7 +243,7 @@ def fig5_plot(out, map_path, paths, deposit, n_dep, plt):
         axes[0].add_patch(Circle((float(p["x"]) / rp, float(p["y"]) / rp), 1.0, color="#bbbbbb", lw=0))
     for yc in (0.0, 30.0):
         axes[0].add_patch(Circle((50.0, yc), 10.0, fill=False, color="k", lw=1))
-    for i, k in enumerate(FIG5["kappas"]):
+    for i, k in enumerate(FIG5_KAPPAS):
         mine = [r for r in path_rows if float(r["kappa_q"]) == k]
         if mine:
             axes[0].plot([float(r["x"]) / rp for r in mine], [float(r["y"]) / rp for r in mine], color=f"C{i}",
