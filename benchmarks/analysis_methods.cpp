@@ -107,7 +107,7 @@ void capture_benchmark(const Options& o) {
   scene.deposited_radius = radius;
   scene.gas = &gas;
   scene.closure = &closure;
-  scene.gas_properties = {mu, 1.25};
+  scene.gas_properties = {.viscosity = mu, .density = 1.25};
   scene.electric = &field;
   an::CaptureOptions co;
   co.particle_radius = rp;

@@ -140,7 +140,7 @@ struct Pore {
   clog::Domain domain{{0, 0, 0}, {300 * kRp, 30 * kRp, 40 * kRp}, {false, true, true}};
   clog::CylinderWall fiber{Vec3(100 * kRp, 0, 0), Vec3(0, 0, 1), 10 * kRp};
   fl::GasSolver make(double h) const {
-    return fl::GasSolver(domain, {kRho, kMu}, fl::FlowBoundaries::inlet_outlet_x(kU0), {&fiber},
+    return fl::GasSolver(domain, {.viscosity = kMu, .density = kRho}, fl::FlowBoundaries::inlet_outlet_x(kU0), {&fiber},
                          fl::GasSolverSettings{.spacing = h});
   }
 };

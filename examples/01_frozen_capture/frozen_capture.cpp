@@ -188,7 +188,7 @@ int main(int argc, char** argv) try {
   const double h = par.grid_spacing_in_rp * rp;
   const Domain gas_domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 2 * h), {false, true, true});
   const CylinderWall gas_fiber(fiber_axis_point, Vec3(0, 0, 1), par.fiber_radius());
-  fluid::GasSolver gas(gas_domain, {par.gas_density, par.gas_viscosity},
+  fluid::GasSolver gas(gas_domain, {.viscosity = par.gas_viscosity, .density = par.gas_density},
                        fluid::FlowBoundaries::inlet_outlet_x(par.inlet_velocity), {&gas_fiber}, {.spacing = h});
   const fluid::SteadyReport steady = gas.solve_steady(1e-7, 5000);
   const double dp0 = gas.pressure_drop(0);
@@ -206,7 +206,7 @@ int main(int argc, char** argv) try {
   const double drag_scale = 6.0 * units::pi * par.gas_viscosity * rp * par.inlet_velocity;  // N
   std::vector<std::unique_ptr<Effect>> effects;
   effects.push_back(std::make_unique<drag::DragEffect>(
-      drag::GasProperties{par.gas_viscosity, par.gas_density}, sampler, drag::make_drag_closure("benyahia"),
+      GasProperties{.viscosity = par.gas_viscosity, .density = par.gas_density}, sampler, drag::make_drag_closure("benyahia"),
       drag::DragOptions{.rotational = false, .skip_deposited = true}));
   effects.push_back(std::make_unique<SoftRepulsion>(drag_scale / (0.05 * rp)));
 

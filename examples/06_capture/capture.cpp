@@ -186,7 +186,7 @@ int main(int argc, char** argv) try {
   if (!p.gas_state.empty()) {
     // A clogging run's own gas at a snapshot (3-D, with its deposit's φ_f and drag): the grid of
     // that run (--grid-spacing, --fiber-x as it had them; a different grid is refused).
-    solved = std::make_unique<fluid::GasSolver>(domain, fluid::GasProperties{p.rho_f, p.mu},
+    solved = std::make_unique<fluid::GasSolver>(domain, GasProperties{.viscosity = p.mu, .density = p.rho_f},
                                                 fluid::FlowBoundaries::inlet_outlet_x(p.U0),
                                                 std::vector<const Wall*>{&fiber}, fluid::GasSolverSettings{.spacing = h});
     io::read_gas_state(p.gas_state, *solved);
@@ -194,7 +194,7 @@ int main(int argc, char** argv) try {
                solved->grid().cells(1), solved->grid().cells(2), solved->pressure_drop(0));
     sampler = std::make_unique<coupling::GridGasSampler>(*solved);
   } else if (p.gas == "grid") {
-    solved = std::make_unique<fluid::GasSolver>(slab, fluid::GasProperties{p.rho_f, p.mu},
+    solved = std::make_unique<fluid::GasSolver>(slab, GasProperties{.viscosity = p.mu, .density = p.rho_f},
                                                 fluid::FlowBoundaries::inlet_outlet_x(p.U0),
                                                 std::vector<const Wall*>{&fiber}, fluid::GasSolverSettings{.spacing = h});
     const auto steady = solved->solve_steady(1e-7, 5000);
@@ -235,7 +235,7 @@ int main(int argc, char** argv) try {
     scene.deposited_radius = deposit.r;
     scene.gas = &gas;
     scene.closure = closure.get();
-    scene.gas_properties = {p.mu, p.rho_f};
+    scene.gas_properties = {.viscosity = p.mu, .density = p.rho_f};
     scene.electric = kappa > 0 ? &field : nullptr;
 
     analysis::CaptureOptions o;

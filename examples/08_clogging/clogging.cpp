@@ -290,7 +290,7 @@ int main(int argc, char** argv) try {
   // steps stop at 1e-8 relative residual: ΔP then changes by < 1e-6 relative between solves.
   TimerTable gas_timers;
   const std::size_t t_steady = gas_timers.add("gas: clean pore steady state");
-  fluid::GasSolver gas(domain, {par.rho_f, par.mu}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {&gas_fiber},
+  fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {&gas_fiber},
                        {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
   // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
   // two cells thick — a tenth of the cost — copied into every z layer, and polished in 3-D.
@@ -299,7 +299,7 @@ int main(int argc, char** argv) try {
     ScopedTimer timer(gas_timers, t_steady);
     const double h = par.grid_spacing_in_rp * rp;
     const Domain slab_domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 2 * h), {false, true, true});
-    fluid::GasSolver slab(slab_domain, {par.rho_f, par.mu}, fluid::FlowBoundaries::inlet_outlet_x(par.U0),
+    fluid::GasSolver slab(slab_domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0),
                           {&gas_fiber}, {.spacing = h, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
     const fluid::SteadyReport slab_steady = slab.solve_steady(1e-7, 5000);
     if (!slab_steady.converged) throw Error("the clean pore's gas (z slab) did not reach a steady state");
@@ -336,7 +336,7 @@ int main(int argc, char** argv) try {
   auto sampler = std::make_shared<coupling::GridGasSampler>(gas);
   auto contact = std::make_unique<contact::ContactEffect>(
       contact::ContactParams{.particles = material, .walls = material, .laws = {}, .max_impact_speed = 4 * par.U0});
-  auto drag = std::make_unique<drag::DragEffect>(drag::GasProperties{par.mu, par.rho_f}, sampler,
+  auto drag = std::make_unique<drag::DragEffect>(GasProperties{.viscosity = par.mu, .density = par.rho_f}, sampler,
                                                  drag::make_drag_closure("benyahia"));
   // The rates (DESIGN.md, "One coupled step"): the collision step Δt_c resolves the JKR contact
   // (0.9 × its stable step). Single-rate stepping moves every particle at Δt_c; multi-rate

@@ -91,7 +91,7 @@ int run(const Options& o) {
   const int N = Bed::cells * Bed::per_cell;  // particles per axis
   const double L = Bed::cells * Bed::h;
   bed.number_density = double(N) * N * N / (L * L * L);
-  const fluid::GasProperties air{};  // ρ_f = 1.25 kg/m³, μ_f = 1.79e-5 Pa s (paper Table I)
+  const GasProperties air{};  // ρ_f = 1.25 kg/m³, μ_f = 1.79e-5 Pa s (paper Table I)
   const double mu = air.viscosity;
   const double stokes_per_velocity = bed.number_density * 3.0 * std::numbers::pi * mu * d;  // n 3π μ d
 
@@ -113,7 +113,7 @@ int run(const Options& o) {
         sim.add_particle({.position = Vec3((i + 0.3) * a, (j + 0.6) * a, (k + 0.45) * a),
                           .velocity = Vec3::Zero(), .radius = bed.radius, .density = 2500});
   auto sampler = std::make_shared<coupling::GridGasSampler>(gas);
-  auto& drag_effect = sim.add_effect<drag::DragEffect>(drag::GasProperties{mu, air.density}, sampler,
+  auto& drag_effect = sim.add_effect<drag::DragEffect>(GasProperties{.viscosity = mu, .density = air.density}, sampler,
                                                        drag::make_drag_closure(o.closure));
   coupling::TwoWayCoupling coupling(gas, sim, sampler, drag_effect,
                                     {.kernel_half_width = Bed::h, .min_gas_fraction = 0.3});

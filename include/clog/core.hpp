@@ -9,6 +9,7 @@
 #include "clog/core/effect.hpp"
 #include "clog/core/effect_scheduler.hpp"
 #include "clog/core/error.hpp"
+#include "clog/core/gas_properties.hpp"
 #include "clog/core/inlet_injector.hpp"
 #include "clog/core/integrator.hpp"
 #include "clog/core/multi_rate.hpp"

@@ -24,7 +24,7 @@ CylinderArrayResult solve_cylinder_array(double solid_fraction, double cells_per
   Domain domain({0, 0, 0}, {L, L, 2 * h}, {true, true, true});
   CylinderWall fiber(Vec3(L / 2, L / 2, 0), Vec3(0, 0, 1), a);
   GasSolverSettings settings{.spacing = h, .advection = false, .body_force = Vec3(gradient, 0, 0)};
-  GasSolver gas(domain, {1.25, mu}, FlowBoundaries{}, {&fiber}, settings);
+  GasSolver gas(domain, {.viscosity = mu, .density = 1.25}, FlowBoundaries{}, {&fiber}, settings);
   const SteadyReport steady = gas.solve_steady(tolerance, 2000);
   const double U = gas.flow_rate(0, 0) / (L * 2 * h);  // superficial velocity
   const double F = gradient * L * L;                   // drag per unit length: n F = −∇P

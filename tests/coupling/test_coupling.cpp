@@ -109,7 +109,7 @@ TEST_CASE("A fixed bed: the pressure drop balances the summed drag and the excha
     sim.add_particle({.position = Vec3((10 + 12 * u(rng)) * kRp, 12 * kRp * u(rng), 12 * kRp * u(rng)),
                       .velocity = Vec3::Zero(), .radius = kRp, .density = 2500});
   auto sampler = std::make_shared<GridGasSampler>(gas);
-  drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+  const GasProperties props = gas.properties();
   auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("benyahia"));
   TwoWayCoupling coupling(gas, sim, sampler, drag_effect, {.kernel_half_width = 4 * kRp});
   coupling.update_gas_fraction();
@@ -161,7 +161,7 @@ TEST_CASE("Coupled steps: the drag reaction reaches the gas exactly and the rate
     sim.add_particle({.position = Vec3((6 + 8 * u(rng)) * kRp, 12 * kRp * u(rng), 12 * kRp * u(rng)),
                       .velocity = Vec3::Zero(), .radius = kRp, .density = 2500});
   auto sampler = std::make_shared<GridGasSampler>(gas);
-  drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+  const GasProperties props = gas.properties();
   auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("stokes"));
   TwoWayCoupling coupling(gas, sim, sampler, drag_effect, {.kernel_half_width = 4 * kRp});
   coupling.update_gas_fraction();
@@ -197,7 +197,7 @@ TEST_CASE("Particles entering a uniform flow change the pressure drop by their d
   const double dt_p = 5e-8, dt_f = 10 * dt_p;  // Δt_f as in the clogging scene (≈ 4.6e-7 s)
   Simulation sim(domain, {.time_step = dt_p, .neighbor_skin = 0.5 * kRp});
   auto sampler = std::make_shared<GridGasSampler>(gas);
-  drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+  const GasProperties props = gas.properties();
   auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("benyahia"));
   sim.set_inlet({.plane = kRp, .volume_fraction = 0.02, .velocity = Vec3(U0, 0, 0), .radius_min = kRp,
                  .radius_max = kRp, .density = 2500, .seed = 3});
@@ -255,7 +255,7 @@ TEST_CASE("Coupled steps longer than the gas's drag relaxation time stay stable 
       sim.add_particle({.position = Vec3((12 + 8 * u(rng)) * kRp, 12 * kRp * u(rng), 12 * kRp * u(rng)),
                         .velocity = Vec3::Zero(), .radius = kRp, .density = 1e15});
     auto sampler = std::make_shared<GridGasSampler>(gas);
-    drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+    const GasProperties props = gas.properties();
     auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("stokes"));
     TwoWayCoupling coupling(gas, sim, sampler, drag_effect,
                             {.kernel_half_width = 3 * kRp, .implicit_drag = implicit_drag});
@@ -289,7 +289,7 @@ TEST_CASE("The coupled runner ends on t_end in equal fluid steps of whole partic
   Simulation sim(domain, {.time_step = 2e-7, .neighbor_skin = 0.5 * kRp});
   sim.add_particle({.position = Vec3(8 * kRp, 6 * kRp, 6 * kRp), .radius = kRp, .density = 2500});
   auto sampler = std::make_shared<GridGasSampler>(gas);
-  drag::GasProperties props{gas.properties().viscosity, gas.properties().density};
+  const GasProperties props = gas.properties();
   auto& drag_effect = sim.add_effect<drag::DragEffect>(props, sampler, drag::make_drag_closure("stokes"));
   CoupledSimulation runner(gas, sim, sampler, drag_effect, {.kernel_half_width = 4 * kRp}, {.fluid_step = 3.3e-6});
   runner.coupling().update_gas_fraction();

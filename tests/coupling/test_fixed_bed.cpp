@@ -40,7 +40,7 @@ FixedBedResult run_fixed_bed(const std::string& closure, double solid_fraction, 
   const double a = h / per_cell;  // lattice spacing
   const double radius = a * std::cbrt(3.0 * solid_fraction / (4.0 * std::numbers::pi));
   const double d = 2.0 * radius;
-  const fluid::GasProperties air{};  // ρ_f = 1.25 kg/m³, μ_f = 1.79e-5 Pa s (paper Table I)
+  const GasProperties air{};  // ρ_f = 1.25 kg/m³, μ_f = 1.79e-5 Pa s (paper Table I)
   const double mu = air.viscosity;
   const int N = cells * per_cell;
   const double n = double(N) * N * N / (L * L * L);  // number density, 1/m³
@@ -62,7 +62,7 @@ FixedBedResult run_fixed_bed(const std::string& closure, double solid_fraction, 
         sim.add_particle({.position = Vec3((i + 0.3) * a, (j + 0.6) * a, (k + 0.45) * a),
                           .velocity = Vec3::Zero(), .radius = radius, .density = 2500});
   auto sampler = std::make_shared<GridGasSampler>(gas);
-  auto& drag_effect = sim.add_effect<drag::DragEffect>(drag::GasProperties{mu, air.density}, sampler,
+  auto& drag_effect = sim.add_effect<drag::DragEffect>(GasProperties{.viscosity = mu, .density = air.density}, sampler,
                                                        drag::make_drag_closure(closure));
   TwoWayCoupling coupling(gas, sim, sampler, drag_effect, {.kernel_half_width = h, .min_gas_fraction = 0.3});
   coupling.update_gas_fraction();

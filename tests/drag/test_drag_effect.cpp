@@ -13,7 +13,7 @@ using Approx = Catch::Detail::Approx;
 
 namespace {
 
-const GasProperties air{1.79e-5, 1.25};  // Table I
+const GasProperties air{.viscosity = 1.79e-5, .density = 1.25};  // Table I
 constexpr double rp = 1e-6, rho_p = 2500.0;
 
 Simulation make_scene(double dt) {
@@ -117,7 +117,7 @@ TEST_CASE("the drag effect reports its stable time step and skips deposited part
 
 TEST_CASE("bad drag input is refused naming parameter, value and range") {
   auto gas = std::make_shared<UniformGas>(Vec3::Zero());
-  CHECK_THROWS_WITH(DragEffect({-1e-5, 1.25}, gas, std::make_unique<StokesDrag>()),
+  CHECK_THROWS_WITH(DragEffect({.viscosity = -1e-5, .density = 1.25}, gas, std::make_unique<StokesDrag>()),
                     Catch::Contains("viscosity = -1e-05") && Catch::Contains("0 < viscosity"));
   CHECK_THROWS_WITH(DragEffect(air, nullptr, std::make_unique<StokesDrag>()),
                     Catch::Contains("sampler"));

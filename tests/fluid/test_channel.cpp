@@ -22,7 +22,7 @@ double poiseuille_error(int ny) {
   const double h = kHeight / ny;
   Domain domain({0, 0, 0}, {4 * h, kHeight, 2 * h}, {true, false, true});
   GasSolverSettings s{.spacing = h, .body_force = Vec3(kGradient, 0, 0)};
-  GasSolver gas(domain, {kDensity, kViscosity}, FlowBoundaries{}, {}, s);
+  GasSolver gas(domain, {.viscosity = kViscosity, .density = kDensity}, FlowBoundaries{}, {}, s);
   const SteadyReport r = gas.solve_steady(1e-12, 200);
   REQUIRE(r.converged);
   const double umax = kGradient * kHeight * kHeight / (8 * kViscosity);

@@ -23,7 +23,7 @@ GasSolver clean_pore(double h) {
   Domain domain({0, 0, 0}, {60 * kRp, 30 * kRp, 2 * h}, {false, true, true});
   static CylinderWall fiber(Vec3(30 * kRp, 0, 0), Vec3(0, 0, 1), 10 * kRp);
   GasSolverSettings s{.spacing = h, .velocity_tolerance = 1e-11, .pressure_tolerance = 1e-11};
-  return GasSolver(domain, {1.25, 1.79e-5}, FlowBoundaries::inlet_outlet_x(kU0), {&fiber}, s);
+  return GasSolver(domain, {.viscosity = 1.79e-5, .density = 1.25}, FlowBoundaries::inlet_outlet_x(kU0), {&fiber}, s);
 }
 
 }  // namespace
@@ -60,14 +60,14 @@ TEST_CASE("Bad fluid input gives clog::Error naming the parameter", "[fluid][err
   auto make = [&](GasProperties gas, double h, std::vector<const Wall*> walls) {
     return GasSolver(domain, gas, bc, std::move(walls), {.spacing = h});
   };
-  CHECK_THROWS_WITH(make({1.25, -1e-5}, kRp, {&fiber}), Catch::Contains("viscosity"));
-  CHECK_THROWS_WITH(make({0.0, 1.79e-5}, kRp, {&fiber}), Catch::Contains("density"));
-  CHECK_THROWS_WITH(make({1.25, 1.79e-5}, 0.7 * kRp, {&fiber}), Catch::Contains("spacing"));
+  CHECK_THROWS_WITH(make({.viscosity = -1e-5, .density = 1.25}, kRp, {&fiber}), Catch::Contains("viscosity"));
+  CHECK_THROWS_WITH(make({.viscosity = 1.79e-5, .density = 0.0}, kRp, {&fiber}), Catch::Contains("density"));
+  CHECK_THROWS_WITH(make({.viscosity = 1.79e-5, .density = 1.25}, 0.7 * kRp, {&fiber}), Catch::Contains("spacing"));
   CylinderWall thin(Vec3(30 * kRp, 15 * kRp, 0), Vec3(0, 0, 1), 1.5 * kRp);
-  CHECK_THROWS_WITH(make({1.25, 1.79e-5}, kRp, {&thin}), Catch::Contains("too coarse") && Catch::Contains("radius"));
+  CHECK_THROWS_WITH(make({.viscosity = 1.79e-5, .density = 1.25}, kRp, {&thin}), Catch::Contains("too coarse") && Catch::Contains("radius"));
   CylinderWall far_away(Vec3(500 * kRp, 15 * kRp, 0), Vec3(0, 0, 1), 10 * kRp);
-  CHECK_THROWS_WITH(make({1.25, 1.79e-5}, 0.5 * kRp, {&far_away}), Catch::Contains("outside the domain"));
-  GasSolver gas = make({1.25, 1.79e-5}, 2 * kRp, {});
+  CHECK_THROWS_WITH(make({.viscosity = 1.79e-5, .density = 1.25}, 0.5 * kRp, {&far_away}), Catch::Contains("outside the domain"));
+  GasSolver gas = make({.viscosity = 1.79e-5, .density = 1.25}, 2 * kRp, {});
   std::vector<double> phi(gas.grid().cell_count(), 1.0);
   phi[3] = 1.2;
   CHECK_THROWS_WITH(gas.set_gas_fraction(phi), Catch::Contains("gas fraction") && Catch::Contains("(0, 1]"));

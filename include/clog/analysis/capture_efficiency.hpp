@@ -29,7 +29,7 @@ struct CaptureScene {
   std::span<const double> deposited_radius{};  ///< m, one per deposited particle
   const drag::GasSampler* gas = nullptr;     ///< frozen gas velocity and gas fraction
   const drag::DragClosure* closure = nullptr;  ///< f(Re_p, φ_f) of Eq. (5)
-  drag::GasProperties gas_properties{};  ///< μ_f, ρ_f (Table I by default)
+  GasProperties gas_properties{};  ///< μ_f, ρ_f (Table I by default)
   /// Field of the frozen charges (null: no Coulomb force, e.g. the paper's Series 2).
   const ElectricFieldSource* electric = nullptr;
 };

@@ -3,16 +3,13 @@
 /// The translational and rotational drag laws of the paper's Eq. (5) and the numbers built from
 /// them (particle Reynolds number, relaxation times). SI units; pure functions.
 
+#include "clog/core/gas_properties.hpp"
 #include "clog/core/units.hpp"
 #include "clog/core/vec3.hpp"
 
 namespace clog::drag {
 
-/// Properties of the gas (Table I of the paper: μ_f = 1.79e-5 Pa·s, ρ_f = 1.25 kg/m³).
-struct GasProperties {
-  double viscosity = 1.79e-5;  ///< dynamic viscosity μ_f, Pa·s (> 0)
-  double density = 1.25;       ///< density ρ_f, kg/m³ (>= 0; only enters Re_p)
-};
+using clog::GasProperties;  // μ_f, ρ_f (ρ_f only enters Re_p here)
 
 /// Re_p = ρ_f φ_f |v_f − v| d_p / μ_f (issue 5: diameter-based, superficial slip).
 inline double particle_reynolds(const GasProperties& gas, double gas_fraction, double slip_speed,

@@ -17,6 +17,7 @@
 
 #include "clog/core/domain.hpp"
 #include "clog/core/wall.hpp"
+#include "clog/core/gas_properties.hpp"
 #include "clog/fluid/fields.hpp"
 #include "clog/fluid/flow_boundaries.hpp"
 #include "clog/fluid/multigrid_cg.hpp"
@@ -25,10 +26,7 @@
 
 namespace clog::fluid {
 
-struct GasProperties {
-  double density = 1.25;       ///< ρ_f, kg/m³ (paper Table I)
-  double viscosity = 1.79e-5;  ///< μ_f, Pa s (paper Table I)
-};
+using clog::GasProperties;  // μ_f, ρ_f
 
 struct GasSolverSettings {
   double spacing = 0.0;                 ///< cell side h, m (required)
