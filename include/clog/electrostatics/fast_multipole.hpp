@@ -68,6 +68,27 @@ struct FmmParams {
 /// each unordered pair of leaves once (mutual kernel) in equal-cost runs per thread with
 /// per-thread sums, so results are deterministic for a given thread count and agree across
 /// thread counts to round-off.
+///
+/// **The paper's Eq. 10 in this code.** The paper writes the field of a box l at a far target r
+/// as a Cartesian Taylor series, E(r) = Σ_{m,n,k} (−1)^{m+n+k}/(m! n! k!) I_{l,mnk}
+/// ∂^{m+n+k} K(r − r_l)/∂x^m ∂y^n ∂z^k, with the box moments I_{l,mnk} = Σ_j q_j (x_j − x_l)^m
+/// (y_j − y_l)^n (z_j − z_l)^k and the kernel K(Δr) = Δr/(4π ε |Δr|³) = −∇ 1/(4π ε |Δr|). Here
+/// the same series is written in solid harmonics: 1/|r − s| = Σ_n Σ_{|m|≤n} conj(R_n^m(s)) I_n^m(r)
+/// (R regular, I irregular solid harmonics; the addition theorem), which is the Taylor series of 1/|r − s| in s
+/// regrouped by degree n = m + n + k. The correspondence, operator by operator
+/// (libclog/electrostatics/fmm_expansions.hpp):
+///   - the box moments I_{l,mnk} of degree n ↔ the multipole M_n^m = Σ_j q_j conj(R_n^m(x_j − c)),
+///     `detail::p2m` (and `detail::m2m` to move them to a parent box). The (n+1)(n+2)/2 Cartesian
+///     moments of degree n hold the 2n + 1 harmonic ones plus traces that the harmonic derivatives
+///     ∂^α (1/r) annihilate, so (p+1)² numbers carry what (p+1)(p+2)(p+3)/6 moments do;
+///   - the kernel derivatives ∂^{m+n+k} K(r − r_l) ↔ the irregular harmonics I_{n+k}^{m+l} of the
+///     separation, `detail::m2l_batch` (`detail::m2l_rotated_batch` from p' = 10 up);
+///   - the sum's truncation at m + n + k ≤ p ↔ the order p (`FmmParams::order`), and the analytic
+///     error bound the paper controls it with (Salmon & Warren, its Ref. [41]) ↔ the bound above;
+///   - evaluating Eq. 10 at the target ↔ M2L into a local expansion about the target's box, L2L
+///     down the tree and L2P at the charge (`detail::l2l`, `detail::l2p`: E = −∇φ from the degree-1
+///     coefficients). The paper's form is the one-sided M2P; the two-sided M2L+L2P evaluates one
+///     expansion for all the charges of a target box, which is what makes the method O(N).
 class FastMultipole final : public FieldSolver {
  public:
   explicit FastMultipole(const FmmParams& params);
