@@ -21,8 +21,14 @@ std::size_t DepositFinder::mark(ParticleStore& p, const Domain& domain, const Ne
   const auto x = p.position();
   const auto v = p.velocity();
   const auto r = p.radius();
+  // A candidate is slow, or was deposited at the last call: a deposit that creeps or rattles
+  // under the flow (at k/k0 ≈ 0.05 its particles move faster than 1 % of U0 for long stretches)
+  // stays a deposit while it stays connected to a wall.
   const double slow2 = speed_limit * speed_limit;
-  auto slow = [&](std::size_t i) { return v[i].squaredNorm() <= slow2; };
+  candidate_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    candidate_[i] = v[i].squaredNorm() <= slow2 || (flags[i] & flag_deposited) != 0;
+  auto slow = [&](std::size_t i) { return candidate_[i] != 0; };
   parent_.resize(n);
   for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<std::uint32_t>(i);
   auto root = [&](std::uint32_t i) {

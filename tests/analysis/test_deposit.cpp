@@ -1,12 +1,12 @@
-// The deposit N_dep (analysis::DepositFinder): slow particles held on a wall, directly or through
-// a chain of slow, touching particles; checked against clusters built by hand.
+// The deposit N_dep (analysis::DepositFinder): particles held on a wall, directly or through a
+// chain of touching particles, that came to rest there; checked against clusters built by hand.
 #include <catch2/catch.hpp>
 #include <clog/analysis.hpp>
 #include <clog/core.hpp>
 
 using namespace clog;
 
-TEST_CASE("the deposit is the slow clusters that touch a wall") {
+TEST_CASE("the deposit is the clusters that came to rest touching a wall, and stay connected") {
   const double r = 1e-6, slow = 1e-3;
   const Domain domain(Vec3(-20e-6, -20e-6, 0), Vec3(20e-6, 20e-6, 40e-6), {true, true, false});
   std::vector<std::unique_ptr<Wall>> walls;
@@ -35,9 +35,22 @@ TEST_CASE("the deposit is the slow clusters that touch a wall") {
     CHECK(bool(p.flags()[i] & flag_deposited) == expected[i]);
   }
   CHECK(n == 4);
-  // Swept off again: particle 1 speeds up, and 2 (held only through 1) leaves the deposit too.
+  // A deposit creeping under the flow stays a deposit: particle 1 speeds up while it still
+  // touches 0 and 2, and all three keep their flags; particle 3, fast and never deposited, still
+  // does not count, nor does 4 (held through 3 only).
   p.velocity()[1] = Vec3(10 * slow, 0, 0);
+  CHECK(finder.mark(p, domain, list, walls, slow) == 4);
+  CHECK(p.flags()[1] & flag_deposited);
+  CHECK(p.flags()[2] & flag_deposited);
+  CHECK_FALSE(p.flags()[3] & flag_deposited);
+  CHECK_FALSE(p.flags()[4] & flag_deposited);
+  // Swept off: 1 and 2 leave contact with 0 (1 moves 0.2 r up, beyond the 1 % of contact), and
+  // both leave the deposit, though 2 is slow and touches 1: nothing holds them on the wall.
+  p.position()[1] += Vec3(0, 0, 0.2 * r);
+  p.position()[2] += Vec3(0, 0, 0.2 * r);
+  list.build(p, domain);
   CHECK(finder.mark(p, domain, list, walls, slow) == 2);
+  CHECK_FALSE(p.flags()[1] & flag_deposited);
   CHECK_FALSE(p.flags()[2] & flag_deposited);
   CHECK_THROWS_WITH(finder.mark(p, domain, list, walls, 0.0), Catch::Contains("speed_limit"));
 }

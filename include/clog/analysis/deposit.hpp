@@ -19,11 +19,13 @@ namespace clog::analysis {
 /// (the one contact rule of the deposit and of example 08's drag budget).
 bool touches_a_wall(std::span<const std::unique_ptr<Wall>> walls, const Domain& domain, const Vec3& x, double r);
 
-/// Marks the deposit with flag_deposited and returns its size: the particles slower than
-/// `speed_limit` that touch a wall, or touch (within 1 % of contact) a particle that is itself
-/// deposited — the clusters of slow, touching particles (union–find over the neighbour list's
-/// pairs) that touch a wall. Flags are recomputed at every call, so a particle swept off again
-/// stops counting. `neighbors` must be current for `particles`.
+/// Marks the deposit with flag_deposited and returns its size: the clusters of touching (within
+/// 1 % of contact) candidates that touch a wall (union–find over the neighbour list's pairs),
+/// where a candidate is a particle slower than `speed_limit` or one deposited at the last call.
+/// So a particle joins the deposit when it comes to rest on a wall or on the deposit, and stays
+/// in it, at any speed, while it stays connected to a wall through touching deposited particles:
+/// a cake that creeps or rattles under the flow keeps its count, and a particle swept off (out of
+/// contact) stops counting. `neighbors` must be current for `particles`.
 class DepositFinder {
  public:
   std::size_t mark(ParticleStore& particles, const Domain& domain, const NeighborList& neighbors,
@@ -32,6 +34,7 @@ class DepositFinder {
  private:
   std::vector<std::uint32_t> parent_;  // union–find forest, reused between calls
   std::vector<std::uint8_t> held_;
+  std::vector<std::uint8_t> candidate_;
 };
 
 }  // namespace clog::analysis
