@@ -5,7 +5,9 @@
 # the sanitizers, so the labels in CLOG_SANITIZE_LABELS (a ctest -L regular expression; default:
 # every module) choose what runs; CLOG_SANITIZE_EXCLUDE (a ctest -E expression; default: the
 # clean-pore grid-refinement sweep, 206 s under the sanitizers against 6 s for the rest of the fluid
-# suite, on the same code) drops the long accuracy sweeps that add no coverage.
+# suite, on the same code; and the paper pipeline, thirteen short clog_clogging runs driven by
+# Python, whose tools the example smoke tests already run under the sanitizers) drops the long
+# tests that add no coverage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -15,5 +17,5 @@ cmake --build build-asan -j "$(nproc)"
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 labels=${CLOG_SANITIZE_LABELS:-.}
-exclude=${CLOG_SANITIZE_EXCLUDE:-Clean-pore pressure drop converges under refinement}
+exclude=${CLOG_SANITIZE_EXCLUDE:-Clean-pore pressure drop converges under refinement|examples/paper_pipeline}
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L "$labels" -E "$exclude" --timeout 900
