@@ -37,6 +37,10 @@ from clog_vtk import read_series  # noqa: E402
 MANIFEST_COLUMNS = ["run_id", "figure", "kappa_q", "particle_radius_um", "adhesion", "t_end", "seed", "options",
                     "status", "wall_s", "folder"]
 KEPT = {"series.csv", "summary.json", "final_particles.csv", "run.log", "run.txt"}
+# The rule by which the runs count N_dep, and so N* and the clogging instant (analysis::DepositFinder;
+# docs/reproduction.md, "N_dep"). A finished run of an earlier rule is stale: it runs again (its
+# dynamics are the same, its counts are not). 2: a particle stays deposited while it stays connected.
+DEPOSIT_RULE = 2
 
 
 @dataclass
@@ -107,7 +111,9 @@ class Campaign:
         return self.out / "runs" / run.run_id
 
     def finished(self, run):
-        return (self.folder(run) / "summary.json").exists()
+        """Its summary exists and its counts are of the current DEPOSIT_RULE."""
+        summary = self.folder(run) / "summary.json"
+        return summary.exists() and json.loads(summary.read_text()).get("deposit_rule") == DEPOSIT_RULE
 
     # --- one run ------------------------------------------------------------------------------
     def execute(self, run):
@@ -118,6 +124,7 @@ class Campaign:
             return
         folder.parent.mkdir(parents=True, exist_ok=True)
         command = [str(self.build / "bin" / "clog_clogging"), "--output", str(folder)] + run.arguments()
+        (folder / "summary.json").unlink(missing_ok=True)  # a stale run's (finished() said so)
         checkpoint = folder / "final.ckpt"
         resumed = checkpoint.exists() and (folder / "run.txt").exists()
         command += ["--restart", str(checkpoint)] if resumed else ["--overwrite"]
@@ -243,7 +250,7 @@ def summarise(run, folder, wall):
                "passed_outlet": int(counts[4]), "in_domain": int(counts[5]), "k_over_k0": float(counts[6]),
                "clogged": bool(clog), "clog_time_tilde": float(clog[1]) if clog else None,
                "n_star_at_clog": int(clog[2]) if clog else None, "n_dep_at_clog": int(clog[3]) if clog else None,
-               "options": run.extra, "stopped_at_tilde": float(early[1]) if early else None,
+               "options": run.extra, "deposit_rule": DEPOSIT_RULE, "stopped_at_tilde": float(early[1]) if early else None,
                "stopped_because": early[2] if early else None}
     time_s, last = read_series(folder / "particles.pvd")[-1]
     with open(folder / "final_particles.csv", "w") as f:
@@ -286,13 +293,16 @@ def clean_pore(folder):
     return float(found[1]), float(found[2])
 
 
-def load_summaries(out, runs):
-    """The summaries and series of the finished runs among `runs` (a dict by run id)."""
+def load_summaries(out, runs, current_counts=False):
+    """The summaries and series of the finished runs among `runs` (a dict by run id); with
+    current_counts, only those whose N_dep, N* and clogging instant are of DEPOSIT_RULE."""
     found = {}
     for run in runs:
         folder = Path(out) / "runs" / run.run_id
         if (folder / "summary.json").exists():
             summary = json.loads((folder / "summary.json").read_text())
+            if current_counts and summary.get("deposit_rule") != DEPOSIT_RULE:
+                continue
             with open(folder / "series.csv") as f:
                 summary["series"] = list(csv.DictReader(line for line in f if not line.startswith("#")))
             summary["folder"] = folder

@@ -91,7 +91,7 @@ def penetration_drop_data(points, crit):
 
 def kappa_plot(out, runs, plt, quick=False):
     """fig3a, fig3b, fig4 and fig3_numbers (the fits) from the finished runs."""
-    done = campaign.load_summaries(out, runs)
+    done = campaign.load_summaries(out, runs, current_counts=True)  # N* and the clogs are what Fig. 3 counts
     if not done:
         print("fig3: no finished runs yet")
         return
