@@ -229,6 +229,14 @@ def capture_plots(out, quick, plt):
     print(f"structures: wrote fig5, fig6, fig9a (.png/.csv), table3.csv in {out}")
 
 
+def unwrapped(y, period):
+    """A periodic coordinate made continuous along a path (no jump of more than half a period)."""
+    out = list(y[:1])
+    for value in y[1:]:
+        out.append(value + period * round((out[-1] - value) / period))
+    return out
+
+
 def fig5_plot(out, map_path, paths, deposit, n_dep, plt):
     with open(map_path) as f:
         rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
@@ -241,12 +249,12 @@ def fig5_plot(out, map_path, paths, deposit, n_dep, plt):
     rp = float(cake[0]["r"]) if cake else 1.0
     for p in cake:
         axes[0].add_patch(Circle((float(p["x"]) / rp, float(p["y"]) / rp), 1.0, color="#bbbbbb", lw=0))
-    for yc in (0.0, 30.0):
+    for yc in (-30.0, 0.0, 30.0):  # the fiber on the seam and its periodic images (the paths are unwrapped)
         axes[0].add_patch(Circle((50.0, yc), 10.0, fill=False, color="k", lw=1))
     for i, k in enumerate(FIG5_KAPPAS):
         mine = [r for r in path_rows if float(r["kappa_q"]) == k]
         if mine:
-            axes[0].plot([float(r["x"]) / rp for r in mine], [float(r["y"]) / rp for r in mine], color=f"C{i}",
+            axes[0].plot([float(r["x"]) / rp for r in mine], unwrapped([float(r["y"]) / rp for r in mine], 30.0), color=f"C{i}",
                          label=rf"$\kappa_q$ = {k:g}")
         points = [r for r in rows if float(r["kappa_q"]) == k]
         axes[1 + i].scatter([float(r["z"]) / rp for r in points], [float(r["y"]) / rp for r in points], s=14,
@@ -258,7 +266,7 @@ def fig5_plot(out, map_path, paths, deposit, n_dep, plt):
         axes[1 + i].set_ylabel(r"$y/r_p$")
         axes[1 + i].set_aspect("equal")
     axes[0].set_xlim(0, 120)
-    axes[0].set_ylim(-5, 35)
+    axes[0].set_ylim(-32, 35)
     axes[0].set_aspect("equal")
     axes[0].set_xlabel(r"$x/r_p$")
     axes[0].set_ylabel(r"$y/r_p$ (deposit projected on x-y)")
