@@ -34,7 +34,7 @@
 
 #include <fmt/format.h>
 
-#include <clog/analysis.hpp>  // voronoi_cells, volume_fraction_histogram
+#include <clog/analysis.hpp>  // voronoi_cells, local_volume_fraction, volume_fraction_histogram
 #include <clog/core.hpp>      // Domain, Error
 #include <clog/io.hpp>        // CommandLine, CsvTable, write_file_atomically
 
@@ -138,11 +138,10 @@ int main(int argc, char** argv) try {
   vo.fiber_quadrature = o.quadrature;
   if (o.fiber) vo.fibers.push_back({Vec3(o.fiber_x, o.fiber_y, 0.0), Vec3(0, 0, 1), o.fiber_radius});
   const analysis::VoronoiCells cells = analysis::voronoi_cells(domain, s.x, s.r, vo);
-  std::vector<double> phi(cells.volume.size()), inside;  // φ_L = V_p / W_i (Sec. III D)
-  for (std::size_t i = 0; i < phi.size(); ++i) {
-    phi[i] = cells.volume[i] > 0.0 ? 4.0 / 3.0 * units::pi * std::pow(s.r[i], 3) / cells.volume[i] : INFINITY;
+  const std::vector<double> phi = analysis::local_volume_fraction(cells.volume, s.r);  // φ_L = V_p / W_i (Sec. III D)
+  std::vector<double> inside;
+  for (std::size_t i = 0; i < phi.size(); ++i)
     if (!cells.reaches_box[i]) inside.push_back(phi[i]);
-  }
 
   // Step 4: the output, written atomically (no half-written file on failure).
   std::string text = "phi_local,reaches_box\n";

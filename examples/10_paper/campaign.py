@@ -64,12 +64,13 @@ class Run:
 PAPER_RADIUS_UM = 2.5  # the size of the paper's main case (Figs. 2, 3a, 5-9): docs/reproduction.md, "Results"
 
 
-def scene_run(figure, kappa_q, seed, t_end, radius_um=1.0, adhesion=480.0, extra=()):
+def scene_run(figure, kappa_q, seed, t_end, radius_um=1.0, adhesion=480.0, extra=(), kind=""):
     """The campaign's run of the scene at these parameters, under its one id: figures that need the
-    same run (Fig. 2's and Fig. 3's kappa_q = 0.079, say) share it."""
+    same run (Fig. 2's and Fig. 3's kappa_q = 0.079, say) share it; `kind` names runs of another
+    purpose at the same parameters (the structures, which stop at an N_dep)."""
     size = "" if radius_um == 1.0 else f"rp{radius_um:g}_"
     stickiness = "" if adhesion == 480.0 else f"ad{adhesion:g}_"
-    return Run(run_id=f"{size}{stickiness}k{kappa_q:g}_s{seed}", figures=[figure], kappa_q=kappa_q, seed=seed,
+    return Run(run_id=f"{kind + '_' if kind else ''}{size}{stickiness}k{kappa_q:g}_s{seed}", figures=[figure], kappa_q=kappa_q, seed=seed,
                t_end=t_end, particle_radius_um=radius_um, adhesion=adhesion, extra=list(extra))
 
 

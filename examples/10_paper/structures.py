@@ -54,10 +54,9 @@ def plan(quick):
 
 def structure_run(figure, adhesion, kappa_q, quick):
     setup = plan(quick)
-    run = campaign.scene_run(figure, kappa_q, 1, setup.t_max, setup.radius_um, adhesion,
-                             ["--stop-at-deposit", str(setup.snapshots[-1]), "--snapshots", ",".join(map(str, setup.snapshots))])
-    run.run_id = "structure_" + run.run_id
-    return run
+    return campaign.scene_run(figure, kappa_q, 1, setup.t_max, setup.radius_um, adhesion,
+                              ["--stop-at-deposit", str(setup.snapshots[-1]), "--snapshots", ",".join(map(str, setup.snapshots))],
+                              kind="structure")
 
 
 def structure_runs(quick, cases):

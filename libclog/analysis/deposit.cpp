@@ -28,7 +28,6 @@ std::size_t DepositFinder::mark(ParticleStore& p, const Domain& domain, const Ne
   candidate_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     candidate_[i] = v[i].squaredNorm() <= slow2 || (flags[i] & flag_deposited) != 0;
-  auto slow = [&](std::size_t i) { return candidate_[i] != 0; };
   parent_.resize(n);
   for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<std::uint32_t>(i);
   auto root = [&](std::uint32_t i) {
@@ -36,9 +35,9 @@ std::size_t DepositFinder::mark(ParticleStore& p, const Domain& domain, const Ne
     return i;
   };
   for (std::size_t i = 0; i < n; ++i) {  // each pair once, from the half list
-    if (!slow(i)) continue;
+    if (!candidate_[i]) continue;
     for (std::uint32_t j : list.neighbors_of(i)) {
-      if (!slow(j)) continue;
+      if (!candidate_[j]) continue;
       const double touch = 1.01 * (r[i] + r[j]);
       if (domain.displacement(x[i], x[j]).squaredNorm() <= touch * touch)
         parent_[root(static_cast<std::uint32_t>(i))] = root(j);
@@ -46,10 +45,10 @@ std::size_t DepositFinder::mark(ParticleStore& p, const Domain& domain, const Ne
   }
   held_.assign(n, 0);  // per root: does the cluster touch a wall?
   for (std::size_t i = 0; i < n; ++i)
-    if (slow(i) && touches_a_wall(walls, domain, x[i], r[i])) held_[root(static_cast<std::uint32_t>(i))] = 1;
+    if (candidate_[i] && touches_a_wall(walls, domain, x[i], r[i])) held_[root(static_cast<std::uint32_t>(i))] = 1;
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool deposited = slow(i) && held_[root(static_cast<std::uint32_t>(i))];
+    const bool deposited = candidate_[i] && held_[root(static_cast<std::uint32_t>(i))];
     flags[i] = static_cast<std::uint8_t>(deposited ? (flags[i] | flag_deposited) : (flags[i] & ~flag_deposited));
     count += deposited;
   }

@@ -211,14 +211,20 @@ std::vector<double> voronoi_cell_volumes(const Domain& domain, std::span<const V
   return voronoi_cells(domain, x, r, o).volume;
 }
 
-std::vector<double> local_volume_fraction(const Domain& domain, std::span<const Vec3> x,
-                                          std::span<const double> r, const VoronoiOptions& o) {
-  std::vector<double> phi = voronoi_cell_volumes(domain, x, r, o);
+std::vector<double> local_volume_fraction(std::span<const double> volume, std::span<const double> r) {
+  if (volume.size() != r.size())
+    throw Error(fmt::format("local_volume_fraction: {} radii for {} cells (valid: as many)", r.size(), volume.size()));
+  std::vector<double> phi(volume.size());
   for (std::size_t i = 0; i < phi.size(); ++i) {
     const double vp = 4.0 / 3.0 * units::pi * r[i] * r[i] * r[i];
-    phi[i] = phi[i] > 0.0 ? vp / phi[i] : INFINITY;
+    phi[i] = volume[i] > 0.0 ? vp / volume[i] : INFINITY;
   }
   return phi;
+}
+
+std::vector<double> local_volume_fraction(const Domain& domain, std::span<const Vec3> x,
+                                          std::span<const double> r, const VoronoiOptions& o) {
+  return local_volume_fraction(voronoi_cell_volumes(domain, x, r, o), r);
 }
 
 VolumeFractionHistogram volume_fraction_histogram(std::span<const double> phi, double w) {

@@ -67,6 +67,10 @@ std::vector<double> local_volume_fraction(const Domain& domain, std::span<const 
                                           std::span<const double> radius,
                                           const VoronoiOptions& options = {});
 
+/// φ_L,i = (4/3 π r_i³) / W_i from cell volumes W_i already computed (voronoi_cells().volume);
+/// W = 0 gives +inf. clog::Error when the sizes differ.
+std::vector<double> local_volume_fraction(std::span<const double> volume, std::span<const double> radius);
+
 /// Distribution of φ_L in bins [k w, (k+1) w), k = 0 … ⌈1/w⌉ − 1 (Fig. 8a: w = 0.1); values >= 1
 /// (overlapping spheres, +inf for an empty cell) go to the last bin; the mean is over finite values.
 struct VolumeFractionHistogram {
