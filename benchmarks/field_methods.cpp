@@ -28,7 +28,11 @@
 /// x), reference SlabEwald with classic Ewald at 1e-12; slab_ewald and slab_pme at 1e-2 ... 1e-10.
 /// achieved_error = ||E - E_ref||_2 / ||E_ref||_2 over all charges, seconds as above, 1 thread.
 ///
+/// FMM price of accuracy at the anchors' sizes (fmm_price): N = 1e5 and 1e6, requests 1e-3 …
+/// 1e-10, 1 and 2 threads; see fmm_price().
+///
 /// Usage: clog_bench_field [--out DIR] [--max-n N] [--max-seconds S] [--wait-idle S]
+///                         [--part all|scaling|accuracy|price]
 /// Writes DIR/field_scaling.csv (method,n,threads,seconds,first_call_seconds,achieved_error) and
 /// DIR/field_accuracy.csv (method,requested_accuracy,achieved_error,seconds,parameters) and prints
 /// both tables.
@@ -76,6 +80,7 @@ struct Options {
   double max_n = 1e6;
   double max_seconds = 40.0;
   int wait_idle = 0;
+  std::string part = "all";
 };
 
 Options parse(int argc, char** argv) {
@@ -85,6 +90,7 @@ Options parse(int argc, char** argv) {
   clog::bench::add_common_options(cli, o.out, o.wait_idle);
   cli.add("--max-n", o.max_n, "largest number of charges").range(10, 1e8);
   cli.add("--max-seconds", o.max_seconds, "skip a method once one run takes longer than this").range(0.0, 86400).above(0.0);
+  cli.add("--part", o.part, "which tables to make").choices({"all", "scaling", "accuracy", "price"});
   clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }
@@ -160,6 +166,86 @@ double sampled_error(const Charges& c, const std::vector<Vec3>& field, int count
     den += (k * e).squaredNorm();
   }
   return std::sqrt(num / den);
+}
+
+/// The relative L2 error of `field` over all charges, estimated on `count` random charges
+/// (seeded, independent of the FMM's own sample): [(N/S) Σ_sample |E − E_exact|²]^{1/2} over
+/// [Σ_all |E|²]^{1/2} (the norm from `field` itself: a sample would miss the closest pairs that
+/// dominate it). The exact E at the sample by the direct sum, 2 threads.
+double sampled_error_all_norm(const Charges& c, const std::vector<Vec3>& field, const std::vector<std::size_t>& sample,
+                              const std::vector<Vec3>& exact) {
+  double num = 0.0, den = 0.0;
+  for (std::size_t k = 0; k < sample.size(); ++k) num += (field[sample[k]] - exact[k]).squaredNorm();
+  for (const Vec3& e : field) den += e.squaredNorm();
+  return std::sqrt(double(c.position.size()) / double(sample.size()) * num / den);
+}
+
+std::vector<Vec3> exact_at(const Charges& c, const std::vector<std::size_t>& sample) {
+  const double k = 1.0 / (4.0 * 3.14159265358979323846 * permittivity);
+  std::vector<Vec3> exact(sample.size());
+#pragma omp parallel for schedule(dynamic)
+  for (std::size_t s = 0; s < sample.size(); ++s) {
+    const std::size_t i = sample[s];
+    Vec3 e = Vec3::Zero();
+    for (std::size_t j = 0; j < c.position.size(); ++j) {
+      if (j == i) continue;
+      const Vec3 d = c.position[i] - c.position[j];
+      const double r2 = d.squaredNorm();
+      e += c.charge[j] / (r2 * std::sqrt(r2)) * d;
+    }
+    exact[s] = k * e;
+  }
+  return exact;
+}
+
+/// The FMM's price of accuracy at the anchors' sizes (issue 14): N = 1e5 and 1e6 uniform charges
+/// (as in the scaling runs), requests 1e-3 … 1e-10 with the error control, 1 and 2 threads.
+/// Writes DIR/fmm_price.csv (n,threads,requested_accuracy,achieved_error,estimated_error,order,
+/// passes,seconds,first_call_seconds,parameters): seconds a later call (one pass from the last
+/// call's order), first_call_seconds the first (pilot and final passes).
+void fmm_price(const Options& opt) {
+  const auto path = std::filesystem::path(opt.out) / "fmm_price.csv";
+  std::ofstream csv = clog::bench::open_csv(path);
+  if (!csv) std::exit(1);
+  std::vector<int> threads(std::begin(thread_counts), std::end(thread_counts));
+  csv << clog::bench::csv_header(clog::bench::join_threads(threads))
+      << ", charges uniform in [-1;1] fC in a cube of edge 10 um N^(1/3), field and potential; "
+         "achieved_error over all charges estimated on 2000 random charges against the direct sum\n";
+  csv << "n,threads,requested_accuracy,achieved_error,estimated_error,order,passes,seconds,first_call_seconds,parameters\n";
+  csv.precision(6);
+  std::printf("%8s %7s %9s %14s %14s %5s %6s %9s %10s\n", "n", "threads", "requested", "achieved", "estimated",
+              "order", "passes", "seconds", "first call");
+  for (const double nd : {1e5, 1e6}) {
+    if (nd > opt.max_n) break;
+    const auto n = std::size_t(nd);
+    const Charges c = random_charges(n, Vec3::Constant(1e-5 * std::cbrt(nd)), -1e-15, 1e-15, 17);
+    std::mt19937_64 rng(5);
+    std::vector<std::size_t> sample(2000);
+    for (std::size_t& i : sample) i = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    omp_set_num_threads(2);
+    const std::vector<Vec3> exact = exact_at(c, sample);
+    std::vector<Vec3> field;
+    for (const int t : thread_counts) {
+      omp_set_num_threads(t);
+      for (int e = 3; e <= 10; ++e) {
+        clog::bench::wait_idle_or_warn(opt.wait_idle);
+        es::FastMultipole fmm({.permittivity = permittivity, .accuracy = std::pow(10.0, -e)});
+        double first = 0.0;
+        const double seconds = time_compute(fmm, c, field, &first);
+        const double err = sampled_error_all_norm(c, field, sample, exact);
+        const auto st = fmm.stats();
+        char params[96];
+        std::snprintf(params, sizeof params, "theta=%g leaf=%d", fmm.opening_angle(), fmm.leaf_size());
+        csv << n << "," << t << "," << std::pow(10.0, -e) << "," << err << "," << st.estimated_error << ","
+            << fmm.order() << "," << st.far_passes << "," << seconds << "," << first << "," << params << "\n"
+            << std::flush;
+        std::printf("%8zu %7d %9.0e %14.3e %14.3e %5d %6d %9.4g %10.4g  %s\n", n, t, std::pow(10.0, -e), err,
+                    st.estimated_error, fmm.order(), st.far_passes, seconds, first, params);
+        std::fflush(stdout);
+      }
+    }
+  }
+  omp_set_num_threads(1);
 }
 
 std::string ewald_description(const es::Ewald& e) {
@@ -388,7 +474,8 @@ void accuracy(const Options& opt) {
 
 int main(int argc, char** argv) {
   const Options opt = parse(argc, argv);
-  scaling(opt);
-  accuracy(opt);
+  if (opt.part == "all" || opt.part == "scaling") scaling(opt);
+  if (opt.part == "all" || opt.part == "accuracy") accuracy(opt);
+  if (opt.part == "all" || opt.part == "price") fmm_price(opt);
   return 0;
 }

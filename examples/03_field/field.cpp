@@ -123,10 +123,13 @@ std::unique_ptr<FieldSolver> make_solver(const Options& o, const Charges& c) {
 void describe(const FieldSolver& solver, const Options& o) {
   if (auto* fmm = dynamic_cast<const FastMultipole*>(&solver)) {
     const auto s = fmm->stats();
-    fmt::print(stderr, "  fmm: order {}, opening angle {}, leaf size {} (accuracy {}); {} cells, {} M2L, "
-               "{:.3g} near pairs; phases tree {:.3g} s, up {:.3g} s, M2L {:.3g} s, L2P {:.3g} s, P2P {:.3g} s\n",
-               fmm->order(), fmm->opening_angle(), fmm->leaf_size(), o.accuracy, s.cells, s.m2l,
-               double(s.p2p_pairs), s.seconds_tree, s.seconds_upward, s.seconds_m2l, s.seconds_l2p, s.seconds_near);
+    const std::string estimate = s.estimated_error >= 0.0
+                                     ? fmt::format("estimated error {:.2e} ({} far-field passes)", s.estimated_error, s.far_passes)
+                                     : std::string("order given, error not estimated");
+    fmt::print(stderr, "  fmm: order {}, opening angle {}, leaf size {} (accuracy {}, {}); {} cells, {} M2L, "
+               "{:.3g} near pairs; phases tree {:.3g} s, near {:.3g} s, far {:.3g} s, error control {:.3g} s\n",
+               fmm->order(), fmm->opening_angle(), fmm->leaf_size(), o.accuracy, estimate, s.cells, s.m2l,
+               double(s.p2p_pairs), s.seconds_tree, s.seconds_near, s.seconds_far, s.seconds_sample);
   }
   const FieldSolver* inner = &solver;
   if (auto* slab = dynamic_cast<const SlabEwald*>(&solver)) {

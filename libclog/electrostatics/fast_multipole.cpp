@@ -70,6 +70,27 @@ int order_from_accuracy(double accuracy, double theta, int leaf_size) {
 constexpr double default_opening_angle = 0.65;
 constexpr int default_max_order = 30;
 
+/// Error control (FmmParams::error_samples): the order aims at error_aim × the request and is
+/// raised while the sampled error exceeds error_accept × the request. The first call's pilot
+/// pass takes the order that error = C θ^p with C = pilot_error_constant gives, at least
+/// pilot_min_order: optimistic (the easiest set measured, charges on a plane, has C ≈ 1e-6;
+/// uniform and clustered sets 1e-4 … 1e-2), so that the pilot costs a fraction of the final pass.
+/// After one pass the error is assumed to fall by θ^1.5 per order (measured at θ = 0.65 from
+/// p = 5 to 20 on uniform, Plummer, plane and cake sets: 0.41 … 0.6 per order; the steeper end,
+/// so that a second pass rarely overshoots below 0.02 × the request); after two, by the decay
+/// measured between them.
+constexpr double error_aim = 0.2, error_accept = 0.5, pilot_error_constant = 3e-7;
+constexpr int pilot_min_order = 5;
+/// The sample holds at least this many pairs' worth of direct sum (a few ms): at small N more
+/// charges than error_samples, since a sample of 256 of 5000 Plummer charges was measured to
+/// underestimate the error 2.5-fold (few charges carry most of the error).
+constexpr std::size_t min_sample_pairs = std::size_t(1) << 23;
+constexpr double default_decay_exponent = 1.5;
+/// The constant C of error = C θ^p typical of 3-D sets at θ = 0.65 (measured 3.5e-4 … 5e-4 for
+/// 1e5 uniform charges, up to 3e-3 for Plummer and cake sets): it predicts the final order, from
+/// which the leaf size and, for fine requests, θ are chosen before the tree is built.
+constexpr double typical_error_constant = 1e-3;
+
 double opening_angle_from_accuracy(double accuracy, int leaf_size) {
   if (order_from_accuracy(accuracy, default_opening_angle, leaf_size) <= default_max_order)
     return default_opening_angle;
@@ -93,23 +114,37 @@ struct FastMultipole::Tree {
   std::vector<double> x, y, z, q, r, ex, ey, ez, phi;
   std::vector<double> m_re, m_im, l_re, l_im;  // expansions, expansion_size(p) per cell
   std::vector<std::uint32_t> m2l_begin, m2l_source, p2p_begin, p2p_source;
-  std::vector<std::uint8_t> m2l_order;  // order of each M2L (aligned with m2l_source)
+  // Each M2L's slope a = ln θ / ln ρ (ρ = (R_A + R_B)/d < θ): at order p it gets the order
+  // p' = ⌈p a⌉ ≤ p, so that ρ^{p'} ≤ θ^p (aligned with m2l_source; each target's list sorted by
+  // slope, hence by p' at any p), and the orders at the current p.
+  std::vector<float> m2l_slope;
+  std::vector<std::uint8_t> m2l_order;
   struct M2lPair {
     std::uint32_t target, source;
-    std::uint8_t order;
+    float slope;
   };
   std::vector<M2lPair> m2l_pairs, m2l_sorted;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> p2p_pairs;
-  int max_order = 1;
-  double log_error = 0.0;  // ln θ^p: an M2L with (R_A + R_B)/d = ρ gets order ⌈ln θ^p / ln ρ⌉ ≤ p
+  double log_theta = 0.0;  // ln θ
   // near field: leaf pairs a ≤ b (each unordered pair once, evaluated mutually), their cost
   // prefix sums (charges_a × charges_b) and per-thread sums (4 n per thread)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> near_pairs;
   std::vector<double> near_cost, thread_sums;
   std::vector<std::uint32_t> scratch_counts, scratch_fill;  // counting-sort scratch
+  // far field (M2L, L2L, L2P) at the current order, kept apart from the near field (P2P) so that
+  // the order can be raised without redoing the near field
+  std::vector<double> far_x, far_y, far_z, far_phi;
+  // error control: the sampled charges (tree positions) and their exact E, φ (direct sum)
+  std::vector<std::uint32_t> sample;
+  std::vector<double> exact;  // the sample's x, y, z, r and exact ex, ey, ez, φ (9 per sample)
 
   void build(const ChargeSet& c, int leaf_size, double reuse_distance);
-  void traverse(double theta, int p);
+  void traverse(double theta);
+  void assign_orders(int p);
+  void far_field(int p);
+  void near_field(bool spheres, bool newton);
+  void sample_exact(std::size_t count, bool spheres);
+  double sampled_error(bool with_potential) const;
   void interact(std::uint32_t a, std::uint32_t b, double theta);
   static void to_csr(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t cells,
                      std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& source);
@@ -221,11 +256,10 @@ void FastMultipole::Tree::interact(std::uint32_t a, std::uint32_t b, double thet
   const double dx = A.center[0] - B.center[0], dy = A.center[1] - B.center[1], dz = A.center[2] - B.center[2];
   const double sum = A.radius + B.radius;
   if (sum * sum < theta * theta * (dx * dx + dy * dy + dz * dz)) {  // acceptance criterion
-    // the order this pair needs: ρ^{p'} ≤ θ^p (adaptive order; the error bound of the
-    // acceptance criterion is kept, at lower cost for well-separated pairs)
+    // the order this pair needs at order p is ⌈p ln θ / ln ρ⌉: ρ^{p'} ≤ θ^p (adaptive order; the
+    // error bound of the acceptance criterion is kept, at lower cost for well-separated pairs)
     const double rho = std::sqrt(sum * sum / (dx * dx + dy * dy + dz * dz));
-    const int p_pair = rho > 0.0 ? int(std::ceil(log_error / std::log(rho) - 1e-9)) : 1;
-    m2l_pairs.push_back({a, b, std::uint8_t(std::clamp(p_pair, 1, max_order))});
+    m2l_pairs.push_back({a, b, rho > 0.0 ? float(log_theta / std::log(rho)) : 0.0f});
     return;
   }
   if (A.leaf() && B.leaf()) {
@@ -252,9 +286,8 @@ void FastMultipole::Tree::to_csr(std::vector<std::pair<std::uint32_t, std::uint3
   begin[0] = 0;
 }
 
-void FastMultipole::Tree::traverse(double theta, int p) {
-  max_order = p;
-  log_error = p * std::log(theta);
+void FastMultipole::Tree::traverse(double theta) {
+  log_theta = std::log(theta);
   m2l_pairs.clear();
   p2p_pairs.clear();
   interact(0, 0, theta);
@@ -265,28 +298,246 @@ void FastMultipole::Tree::traverse(double theta, int p) {
       near_pairs.emplace_back(a, b);
       near_cost.push_back(near_cost.back() + double(cells[a].end - cells[a].begin) * (cells[b].end - cells[b].begin));
     }
-  // M2L lists per target, each sorted by order (counting sorts: by order, then stably by target),
-  // so that a batch of eight sources shares nearly the same order
+  // M2L lists per target, each sorted by slope (counting sorts: by the slope in 1/slope_bins
+  // steps, then stably by target), so that a batch of eight sources shares nearly the same order
+  // at any p (within one: the batch takes its largest)
   {
-    std::vector<std::uint32_t>& by_order = scratch_counts;
-    by_order.assign(std::size_t(max_order) + 2, 0);
-    for (const M2lPair& m : m2l_pairs) ++by_order[m.order + 1u];
-    for (std::size_t k = 1; k < by_order.size(); ++k) by_order[k] += by_order[k - 1];
+    constexpr std::size_t slope_bins = 1024;
+    auto bin = [](float slope) { return std::min(slope_bins - 1, std::size_t(double(slope) * slope_bins)); };
+    std::vector<std::uint32_t>& by_slope = scratch_counts;
+    by_slope.assign(slope_bins + 1, 0);
+    for (const M2lPair& m : m2l_pairs) ++by_slope[bin(m.slope) + 1];
+    for (std::size_t k = 1; k < by_slope.size(); ++k) by_slope[k] += by_slope[k - 1];
     m2l_sorted.resize(m2l_pairs.size());
-    for (const M2lPair& m : m2l_pairs) m2l_sorted[by_order[m.order]++] = m;
+    for (const M2lPair& m : m2l_pairs) m2l_sorted[by_slope[bin(m.slope)]++] = m;
     m2l_begin.assign(cells.size() + 1, 0);
     for (const M2lPair& m : m2l_sorted) ++m2l_begin[m.target + 1];
     for (std::size_t k = 0; k < cells.size(); ++k) m2l_begin[k + 1] += m2l_begin[k];
     m2l_source.resize(m2l_sorted.size());
-    m2l_order.resize(m2l_sorted.size());
+    m2l_slope.resize(m2l_sorted.size());
     std::vector<std::uint32_t>& fill = scratch_fill;
     fill.assign(m2l_begin.begin(), m2l_begin.end() - 1);
     for (const M2lPair& m : m2l_sorted) {
       m2l_source[fill[m.target]] = m.source;
-      m2l_order[fill[m.target]++] = m.order;
+      m2l_slope[fill[m.target]++] = m.slope;
     }
   }
   to_csr(p2p_pairs, cells.size(), p2p_begin, p2p_source);
+}
+
+void FastMultipole::Tree::assign_orders(int p) {
+  m2l_order.resize(m2l_slope.size());
+  for (std::size_t k = 0; k < m2l_slope.size(); ++k)
+    m2l_order[k] = std::uint8_t(std::clamp(int(std::ceil(p * double(m2l_slope[k]) - 1e-9)), 1, p));
+}
+
+// The far field at order p: P2M in the leaves, M2M up, M2L from the lists, L2L down, L2P into
+// far_x … far_phi (the charges in tree order, scaled; sums without 1/(4π ε)).
+void FastMultipole::Tree::far_field(int p) {
+  const std::size_t ne = expansion_size(p), n_cells = cells.size();
+  for (auto* v : {&m_re, &m_im, &l_re, &l_im}) v->resize(n_cells * ne);
+  // (each cell's expansions are zeroed by the thread that first writes them, not here)
+  assign_orders(p);
+
+  // Upward pass: P2M in the leaves, M2M level by level from the finest.
+  const std::size_t levels = level_begin.size() - 1;
+  for (std::size_t lev = levels; lev-- > 0;) {
+    const std::uint32_t lo = level_begin[lev], hi = level_begin[lev + 1];
+    parallel_dynamic(hi - lo, [&](std::size_t k) {
+      const Cell& cell = cells[lo + k];
+      double* mr = &m_re[(lo + k) * ne];
+      double* mi = &m_im[(lo + k) * ne];
+      std::fill_n(mr, ne, 0.0), std::fill_n(mi, ne, 0.0);
+      if (cell.leaf()) {
+        detail::p2m(&x[cell.begin], &y[cell.begin], &z[cell.begin], &q[cell.begin], cell.end - cell.begin,
+                    cell.center, 1.0 / cell.half, p, mr, mi);
+      } else {
+        const double* child_re[8];
+        const double* child_im[8];
+        double shift[8][3];
+        for (int w = 0; w < cell.children; ++w) {
+          const std::uint32_t ch = cell.child + std::uint32_t(w);
+          child_re[w] = &m_re[ch * ne], child_im[w] = &m_im[ch * ne];
+          for (int a = 0; a < 3; ++a) shift[w][a] = (cells[ch].center[a] - cell.center[a]) / cell.half;
+        }
+        detail::m2m(child_re, child_im, shift, 0.5, cell.children, p, mr, mi);  // h_child = h / 2
+      }
+      detail::fill_negative(p, mr, mi);
+    });
+  }
+
+  // M2L from the interaction lists, eight sources at a time: by rotation to the z axis (O(p³))
+  // from order rotation_min_order up, directly (O(p⁴)) below; the rotated batches of a target
+  // share one lane accumulator, summed once at the end of its list.
+  parallel_dynamic(n_cells, [&](std::size_t a) {
+    const Cell& A = cells[a];
+    constexpr int W = detail::m2l_lanes;
+    const double* src_re[W];
+    const double* src_im[W];
+    double d[W][3], ratio[W];
+    double* lr = &l_re[a * ne];
+    double* li = &l_im[a * ne];
+    std::fill_n(lr, ne, 0.0), std::fill_n(li, ne, 0.0);
+    const std::uint32_t begin = m2l_begin[a], end = m2l_begin[a + 1];
+    if (begin == end) return;
+    // the list is sorted by slope: orders rise along it, within one between neighbours
+    const int p_target = *std::max_element(&m2l_order[begin], &m2l_order[end]);
+    thread_local std::vector<double> acc;
+    bool rotated = false;
+    for (std::uint32_t k0 = begin; k0 < end; k0 += W) {
+      const int count = int(std::min<std::uint32_t>(W, end - k0));
+      int p_batch = 1;
+      for (int w = 0; w < count; ++w) {
+        const std::uint32_t b = m2l_source[k0 + std::uint32_t(w)];
+        const Cell& B = cells[b];
+        src_re[w] = &m_re[b * ne], src_im[w] = &m_im[b * ne];
+        for (int axis = 0; axis < 3; ++axis) d[w][axis] = (A.center[axis] - B.center[axis]) / A.half;
+        ratio[w] = B.half / A.half;
+        p_batch = std::max(p_batch, int(m2l_order[k0 + std::uint32_t(w)]));
+      }
+      if (p_batch >= rotation_min_order) {
+        if (!rotated) acc.assign(expansion_size(p_target) * W, 0.0), rotated = true;
+        detail::m2l_rotated_batch(src_re, src_im, d, ratio, count, p_batch, acc.data());
+      } else {
+        detail::m2l_batch(src_re, src_im, d, ratio, count, p_batch, lr, li);
+      }
+    }
+    if (rotated) detail::m2l_rotated_finish(acc.data(), p_target, lr, li);
+  });
+
+  // Downward pass, level by level from the root: a cell's local expansion is complete (its own
+  // M2L and its parent's L2L), so it is pushed to its children.
+  for (std::size_t lev = 0; lev < levels; ++lev) {
+    const std::uint32_t lo = level_begin[lev], hi = level_begin[lev + 1];
+    parallel_dynamic(hi - lo, [&](std::size_t k) {
+      const std::size_t ci = lo + k;
+      const Cell& cell = cells[ci];
+      detail::fill_negative(p, &l_re[ci * ne], &l_im[ci * ne]);
+      if (cell.leaf()) return;
+      double* child_re[8];
+      double* child_im[8];
+      double shift[8][3];
+      for (int w = 0; w < cell.children; ++w) {
+        const std::uint32_t ch = cell.child + std::uint32_t(w);
+        child_re[w] = &l_re[ch * ne], child_im[w] = &l_im[ch * ne];
+        for (int a = 0; a < 3; ++a) shift[w][a] = (cells[ch].center[a] - cell.center[a]) / cell.half;
+      }
+      detail::l2l(&l_re[ci * ne], &l_im[ci * ne], shift, 0.5, cell.children, p, child_re, child_im);
+    });
+  }
+
+  // L2P in the leaves.
+  for (auto* v : {&far_x, &far_y, &far_z, &far_phi}) v->assign(n, 0.0);
+  parallel_dynamic(leaves.size(), [&](std::size_t k) {
+    const std::uint32_t a = leaves[k];
+    const Cell& A = cells[a];
+    const std::size_t b0 = A.begin, nt = A.end - A.begin;
+    detail::l2p(&l_re[a * ne], &l_im[a * ne], A.center, 1.0 / A.half, p, &x[b0], &y[b0], &z[b0], nt, &far_x[b0],
+                &far_y[b0], &far_z[b0], &far_phi[b0]);
+  });
+}
+
+// The near field into ex … phi: each pair of leaves once (mutual kernel; a leaf with itself
+// one-sided). Threads take contiguous, equal-cost runs of the pair list and sum into their own
+// buffers (deterministic for a given thread count).
+void FastMultipole::Tree::near_field(bool spheres, bool newton) {
+  for (auto* v : {&ex, &ey, &ez, &phi}) v->assign(n, 0.0);
+  // Thread 0 adds to ex … phi directly, the others to their own buffers, summed after.
+  const int threads = thread_count(near_pairs.size(), 16);
+  thread_sums.assign(std::size_t(threads - 1) * 4 * n, 0.0);
+  parallel_region(threads, [&](int th, int nth) {
+    const double total = near_cost.back();
+    const auto first = std::size_t(std::lower_bound(near_cost.begin(), near_cost.end() - 1, total * th / nth) - near_cost.begin());
+    const auto last = std::size_t(std::lower_bound(near_cost.begin(), near_cost.end() - 1, total * (th + 1) / nth) - near_cost.begin());
+    double* sums = th == 0 ? nullptr : &thread_sums[std::size_t(th - 1) * 4 * n];
+    double* sx = th == 0 ? ex.data() : sums;
+    double* sy = th == 0 ? ey.data() : sums + n;
+    double* sz = th == 0 ? ez.data() : sums + 2 * n;
+    double* sp = th == 0 ? phi.data() : sums + 3 * n;
+    for (std::size_t k = first; k < (th + 1 == nth ? near_pairs.size() : last); ++k) {
+      const auto [a, b] = near_pairs[k];
+      const Cell& A = cells[a];
+      const Cell& B = cells[b];
+      const std::size_t a0 = A.begin, s0 = B.begin;
+      const detail::TargetArrays targets{&x[a0], &y[a0], &z[a0], spheres ? &r[a0] : nullptr, sx + a0, sy + a0, sz + a0, sp + a0};
+      const detail::SourceArrays sources{&x[s0], &y[s0], &z[s0], &q[s0], spheres ? &r[s0] : nullptr};
+      if (a == b)
+        detail::p2p(targets, A.end - A.begin, sources, B.end - B.begin, 0);
+      else
+        detail::p2p_mutual(targets, &q[a0], A.end - A.begin, sources, {sx + s0, sy + s0, sz + s0, sp + s0},
+                           B.end - B.begin, newton);
+    }
+  });
+  for (int th = 1; th < threads; ++th) {
+    const double* sums = &thread_sums[std::size_t(th - 1) * 4 * n];
+    for (std::size_t s = 0; s < n; ++s)
+      ex[s] += sums[s], ey[s] += sums[n + s], ez[s] += sums[2 * n + s], phi[s] += sums[3 * n + s];
+  }
+}
+
+// The exact E and φ at `count` charges spread evenly over the tree order (so over the leaves),
+// one at a random place in each equal run of it,
+// by the direct sum over all charges: the reference of sampled_error. All charges when
+// count ≥ n. The sampled charges are gathered so that the kernel runs 16 targets at once; their
+// own term is zero for point charges (coincident) and, for spheres, the field of the uniformly
+// charged sphere of radius 2r at its centre (zero) and its potential 3q/(4r), subtracted.
+void FastMultipole::Tree::sample_exact(std::size_t count, bool spheres) {
+  count = std::min(count, n);
+  sample.resize(count);
+  // one charge at a pseudo-random place in each of `count` equal runs of the tree order: a fixed
+  // place would always take the same corner of a leaf (the octant order), where the far-field
+  // error is largest (measured: a 2.5-fold overestimate at 1e5 uniform charges)
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (std::size_t k = 0; k < count; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;  // LCG (Knuth's MMIX)
+    const double u = double(state >> 11) * 0x1p-53;
+    sample[k] = std::uint32_t(std::min(n - 1, std::size_t((double(k) + u) * double(n) / double(count))));
+  }
+  exact.assign(9 * count, 0.0);  // x y z r of the sample, then ex ey ez φ
+  double *sx = exact.data(), *sy = sx + count, *sz = sy + count, *sr = sz + count;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t s = sample[k];
+    sx[k] = x[s], sy[k] = y[s], sz[k] = z[s], sr[k] = r[s];
+  }
+  double* sums = sr + count;
+  const detail::SourceArrays sources{x.data(), y.data(), z.data(), q.data(), spheres ? r.data() : nullptr};
+  constexpr std::size_t chunk = 16;
+  parallel_dynamic((count + chunk - 1) / chunk, [&](std::size_t c) {
+    const std::size_t k0 = c * chunk, m = std::min(chunk, count - k0);
+    const detail::TargetArrays targets{sx + k0, sy + k0, sz + k0, spheres ? sr + k0 : nullptr,
+                                       sums + k0, sums + count + k0, sums + 2 * count + k0, sums + 3 * count + k0};
+    detail::p2p(targets, m, sources, n, no_self);
+  });
+  if (spheres)
+    for (std::size_t k = 0; k < count; ++k)
+      if (sr[k] > 0.0) sums[3 * count + k] -= 0.75 * q[sample[k]] / sr[k];
+}
+
+// The relative L2 error of the field over all charges, estimated from the sample:
+// [(n/S) Σ_sample |E − E_exact|²]^{1/2} / [Σ_all |E|²]^{1/2}, and, when the potential is asked
+// for, the same for φ: the larger of the two.
+// The denominators run over all charges (the field's norm is dominated by the few closest pairs,
+// which a sample would miss; the error, a far-field one, is spread evenly).
+double FastMultipole::Tree::sampled_error(bool with_potential) const {
+  double field_norm = 0.0, potential_norm = 0.0, field_err = 0.0, potential_err = 0.0;
+  for (std::size_t s = 0; s < n; ++s) {
+    const double fx = ex[s] + far_x[s], fy = ey[s] + far_y[s], fz = ez[s] + far_z[s], fp = phi[s] + far_phi[s];
+    field_norm += fx * fx + fy * fy + fz * fz;
+    potential_norm += fp * fp;
+  }
+  const std::size_t count = sample.size();
+  const double* sums = exact.data() + 4 * count;  // ex ey ez φ of the sample (sample_exact)
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t s = sample[k];
+    const double dx = ex[s] + far_x[s] - sums[k], dy = ey[s] + far_y[s] - sums[count + k],
+                 dz = ez[s] + far_z[s] - sums[2 * count + k], dp = phi[s] + far_phi[s] - sums[3 * count + k];
+    field_err += dx * dx + dy * dy + dz * dz;
+    potential_err += dp * dp;
+  }
+  const double scale = double(n) / double(std::max<std::size_t>(sample.size(), 1));
+  const double e_field = field_norm > 0.0 ? std::sqrt(scale * field_err / field_norm) : 0.0;
+  const double e_potential = potential_norm > 0.0 ? std::sqrt(scale * potential_err / potential_norm) : 0.0;
+  return with_potential ? std::max(e_field, e_potential) : e_field;
 }
 
 FastMultipole::FastMultipole(const FmmParams& params)
@@ -299,12 +550,26 @@ FastMultipole::FastMultipole(const FmmParams& params)
     throw_out_of_range("FastMultipole", "opening_angle", params.opening_angle, "0 (from accuracy) or 0 < θ < 1");
   if (params.leaf_size < 0 || params.leaf_size > 4096)
     throw_out_of_range("FastMultipole", "leaf_size", params.leaf_size, "0 (from the order) or 1 ... 4096");
+  if (params.error_samples < 0 || params.error_samples > 65536)
+    throw_out_of_range("FastMultipole", "error_samples", params.error_samples, "0 (the a-priori rule) ... 65536");
   require_non_negative("FastMultipole", "reuse_distance", params.reuse_distance);
-  theta_ = params.opening_angle > 0.0 ? params.opening_angle
-           : params.order > 0           ? default_opening_angle
-                                        : opening_angle_from_accuracy(params.accuracy, params.leaf_size);
-  order_ = params.order > 0 ? params.order : order_from_accuracy(params.accuracy, theta_, params.leaf_size);
-  leaf_size_ = params.leaf_size > 0 ? params.leaf_size : std::clamp(2 * order_ * order_, 64, 512);
+  const bool controlled = params.order == 0 && params.error_samples > 0;
+  if (controlled) {
+    // the expected final order at the typical constant sets θ (shrunk where it would pass
+    // default_max_order) and the leaf size; the error control then sets the order
+    const double aim = error_aim * params.accuracy;
+    theta_ = params.opening_angle > 0.0 ? params.opening_angle : default_opening_angle;
+    if (params.opening_angle == 0.0 && order_for(aim, typical_error_constant) > default_max_order)
+      theta_ = std::pow(aim / typical_error_constant, 1.0 / default_max_order);
+    order_ = order_for(aim, typical_error_constant);
+  } else {
+    theta_ = params.opening_angle > 0.0 ? params.opening_angle
+             : params.order > 0           ? default_opening_angle
+                                          : opening_angle_from_accuracy(params.accuracy, params.leaf_size);
+    order_ = params.order > 0 ? params.order : order_from_accuracy(params.accuracy, theta_, params.leaf_size);
+  }
+  // near and far field balanced (benchmarks/README.md, FMM cost): small leaves at low orders
+  leaf_size_ = params.leaf_size > 0 ? params.leaf_size : std::clamp(2 * order_ * order_, controlled ? 128 : 64, 512);
   tree_ = std::make_unique<Tree>();
 }
 
@@ -317,8 +582,6 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     throw Error(fmt::format("FastMultipole::compute: {} charges (at most 2^32 − 1)", n));
   if (n == 0) return;
   Tree& t = *tree_;
-  const int p = order_;
-  const std::size_t ne = expansion_size(p);
 
   // 1. The tree and interaction lists: kept while no charge moved more than reuse_distance.
   bool rebuild = t.n != n || params_.reuse_distance == 0.0;
@@ -336,14 +599,13 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
   };
   if (rebuild) {
     t.build(c, leaf_size_, params_.reuse_distance);
-    t.traverse(theta_, p);
+    t.traverse(theta_);
   }
-  const std::size_t n_cells = t.cells.size();
   lap(stats_.seconds_tree);
 
   // 2. Charges in tree order, scaled to the root box.
   const bool spheres = !c.radius.empty();
-  for (auto* v : {&t.x, &t.y, &t.z, &t.q, &t.r, &t.ex, &t.ey, &t.ez, &t.phi}) v->resize(n);
+  for (auto* v : {&t.x, &t.y, &t.z, &t.q, &t.r}) v->resize(n);
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t i = t.order[s];
     t.x[s] = c.position[i][0] * t.inv_size;
@@ -352,157 +614,66 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     t.q[s] = c.charge[i];
     t.r[s] = spheres ? c.radius[i] * t.inv_size : 0.0;
   }
-  // (each cell's expansions are zeroed by the thread that first writes them, not here)
-  for (auto* v : {&t.m_re, &t.m_im, &t.l_re, &t.l_im}) v->resize(n_cells * ne);
 
-  // 3. Upward pass: P2M in the leaves, M2M level by level from the finest.
-  const std::size_t levels = t.level_begin.size() - 1;
-  for (std::size_t lev = levels; lev-- > 0;) {
-    const std::uint32_t lo = t.level_begin[lev], hi = t.level_begin[lev + 1];
-    parallel_dynamic(hi - lo, [&](std::size_t k) {
-      const Cell& cell = t.cells[lo + k];
-      double* mr = &t.m_re[(lo + k) * ne];
-      double* mi = &t.m_im[(lo + k) * ne];
-      std::fill_n(mr, ne, 0.0), std::fill_n(mi, ne, 0.0);
-      if (cell.leaf()) {
-        detail::p2m(&t.x[cell.begin], &t.y[cell.begin], &t.z[cell.begin], &t.q[cell.begin],
-                    cell.end - cell.begin, cell.center, 1.0 / cell.half, p, mr, mi);
-      } else {
-        const double* child_re[8];
-        const double* child_im[8];
-        double shift[8][3];
-        for (int w = 0; w < cell.children; ++w) {
-          const std::uint32_t ch = cell.child + std::uint32_t(w);
-          child_re[w] = &t.m_re[ch * ne], child_im[w] = &t.m_im[ch * ne];
-          for (int a = 0; a < 3; ++a) shift[w][a] = (t.cells[ch].center[a] - cell.center[a]) / cell.half;
-        }
-        detail::m2m(child_re, child_im, shift, 0.5, cell.children, p, mr, mi);  // h_child = h / 2
-      }
-      detail::fill_negative(p, mr, mi);
-    });
-  }
-
-  lap(stats_.seconds_upward);
-
-  // 4. M2L from the interaction lists, eight sources at a time: by rotation to the z axis
-  // (O(p³)) from order rotation_min_order up, directly (O(p⁴)) below; the rotated batches of a
-  // target share one lane accumulator, summed once at the end of its list.
-  parallel_dynamic(n_cells, [&](std::size_t a) {
-    const Cell& A = t.cells[a];
-    constexpr int W = detail::m2l_lanes;
-    const double* src_re[W];
-    const double* src_im[W];
-    double d[W][3], ratio[W];
-    double* l_re = &t.l_re[a * ne];
-    double* l_im = &t.l_im[a * ne];
-    std::fill_n(l_re, ne, 0.0), std::fill_n(l_im, ne, 0.0);
-    const std::uint32_t begin = t.m2l_begin[a], end = t.m2l_begin[a + 1];
-    if (begin == end) return;
-    const int p_target = t.m2l_order[end - 1];  // the list is sorted by order
-    thread_local std::vector<double> acc;
-    bool rotated = false;
-    for (std::uint32_t k0 = begin; k0 < end; k0 += W) {
-      const int count = int(std::min<std::uint32_t>(W, end - k0));
-      for (int w = 0; w < count; ++w) {
-        const std::uint32_t b = t.m2l_source[k0 + std::uint32_t(w)];
-        const Cell& B = t.cells[b];
-        src_re[w] = &t.m_re[b * ne], src_im[w] = &t.m_im[b * ne];
-        for (int axis = 0; axis < 3; ++axis) d[w][axis] = (A.center[axis] - B.center[axis]) / A.half;
-        ratio[w] = B.half / A.half;
-      }
-      const int p_batch = t.m2l_order[k0 + std::uint32_t(count - 1)];  // the batch's largest
-      if (p_batch >= rotation_min_order) {
-        if (!rotated) acc.assign(expansion_size(p_target) * W, 0.0), rotated = true;
-        detail::m2l_rotated_batch(src_re, src_im, d, ratio, count, p_batch, acc.data());
-      } else {
-        detail::m2l_batch(src_re, src_im, d, ratio, count, p_batch, l_re, l_im);
-      }
-    }
-    if (rotated) detail::m2l_rotated_finish(acc.data(), p_target, l_re, l_im);
-  });
-
-  lap(stats_.seconds_m2l);
-
-  // 5. Downward pass, level by level from the root: a cell's local expansion is complete (its
-  // own M2L and its parent's L2L), so it is pushed to its children.
-  for (std::size_t lev = 0; lev < levels; ++lev) {
-    const std::uint32_t lo = t.level_begin[lev], hi = t.level_begin[lev + 1];
-    parallel_dynamic(hi - lo, [&](std::size_t k) {
-      const std::size_t ci = lo + k;
-      const Cell& cell = t.cells[ci];
-      detail::fill_negative(p, &t.l_re[ci * ne], &t.l_im[ci * ne]);
-      if (cell.leaf()) return;
-      double* child_re[8];
-      double* child_im[8];
-      double shift[8][3];
-      for (int w = 0; w < cell.children; ++w) {
-        const std::uint32_t ch = cell.child + std::uint32_t(w);
-        child_re[w] = &t.l_re[ch * ne], child_im[w] = &t.l_im[ch * ne];
-        for (int a = 0; a < 3; ++a) shift[w][a] = (t.cells[ch].center[a] - cell.center[a]) / cell.half;
-      }
-      detail::l2l(&t.l_re[ci * ne], &t.l_im[ci * ne], shift, 0.5, cell.children, p, child_re, child_im);
-    });
-  }
-
-  // 6. The leaves: L2P, then the near field P2P, each pair of leaves once (mutual kernel; a
-  // leaf with itself one-sided). Threads take contiguous, equal-cost runs of the pair list and
-  // sum into their own buffers (deterministic for a given thread count).
-  std::fill(t.ex.begin(), t.ex.end(), 0.0);
-  std::fill(t.ey.begin(), t.ey.end(), 0.0);
-  std::fill(t.ez.begin(), t.ez.end(), 0.0);
-  std::fill(t.phi.begin(), t.phi.end(), 0.0);
-  parallel_dynamic(t.leaves.size(), [&](std::size_t k) {
-    const std::uint32_t a = t.leaves[k];
-    const Cell& A = t.cells[a];
-    const std::size_t b0 = A.begin, nt = A.end - A.begin;
-    detail::l2p(&t.l_re[a * ne], &t.l_im[a * ne], A.center, 1.0 / A.half, p, &t.x[b0], &t.y[b0], &t.z[b0], nt,
-                &t.ex[b0], &t.ey[b0], &t.ez[b0], &t.phi[b0]);
-  });
-  lap(stats_.seconds_l2p);
-  // Thread 0 adds to the L2P sums directly, the others to their own buffers, summed after.
-  const int threads = thread_count(t.near_pairs.size(), 16);
-  t.thread_sums.assign(std::size_t(threads - 1) * 4 * n, 0.0);
-  const bool newton = params_.accuracy >= newton_accuracy;
-  parallel_region(threads, [&](int th, int nth) {
-    const double total = t.near_cost.back();
-    const auto first = std::size_t(std::lower_bound(t.near_cost.begin(), t.near_cost.end() - 1, total * th / nth) - t.near_cost.begin());
-    const auto last = std::size_t(std::lower_bound(t.near_cost.begin(), t.near_cost.end() - 1, total * (th + 1) / nth) - t.near_cost.begin());
-    double* sums = th == 0 ? nullptr : &t.thread_sums[std::size_t(th - 1) * 4 * n];
-    double* sx = th == 0 ? t.ex.data() : sums;
-    double* sy = th == 0 ? t.ey.data() : sums + n;
-    double* sz = th == 0 ? t.ez.data() : sums + 2 * n;
-    double* sp = th == 0 ? t.phi.data() : sums + 3 * n;
-    for (std::size_t k = first; k < (th + 1 == nth ? t.near_pairs.size() : last); ++k) {
-      const auto [a, b] = t.near_pairs[k];
-      const Cell& A = t.cells[a];
-      const Cell& B = t.cells[b];
-      const std::size_t a0 = A.begin, s0 = B.begin;
-      const detail::TargetArrays targets{&t.x[a0], &t.y[a0], &t.z[a0], spheres ? &t.r[a0] : nullptr,
-                                         sx + a0, sy + a0, sz + a0, sp + a0};
-      const detail::SourceArrays sources{&t.x[s0], &t.y[s0], &t.z[s0], &t.q[s0], spheres ? &t.r[s0] : nullptr};
-      if (a == b)
-        detail::p2p(targets, A.end - A.begin, sources, B.end - B.begin, 0);
-      else
-        detail::p2p_mutual(targets, &t.q[a0], A.end - A.begin, sources,
-                           {sx + s0, sy + s0, sz + s0, sp + s0}, B.end - B.begin, newton);
-    }
-  });
-  for (int th = 1; th < threads; ++th) {
-    const double* sums = &t.thread_sums[std::size_t(th - 1) * 4 * n];
-    for (std::size_t s = 0; s < n; ++s) {
-      t.ex[s] += sums[s], t.ey[s] += sums[n + s], t.ez[s] += sums[2 * n + s], t.phi[s] += sums[3 * n + s];
-    }
-  }
+  // 3. The near field, once: it does not depend on the order.
+  t.near_field(spheres, params_.accuracy >= newton_accuracy);
   lap(stats_.seconds_near);
 
-  // 7. Back to input order and SI: E scales as 1/length², φ as 1/length.
+  // 4. The far field. With the order from the accuracy and error_samples > 0, the order is
+  // controlled by the error measured on a sample (FmmParams::error_samples): the first pass at
+  // the order predicted from the last controlled call's (order, error), or on the first call a
+  // cheap pilot; then, while the sampled error exceeds error_accept × the request, a pass at the
+  // order predicted for error_aim × the request from the decay per order measured between the
+  // last two passes (the default decay θ^1.5 after one).
+  stats_.far_passes = 0;
+  stats_.seconds_far = stats_.seconds_sample = 0.0;
+  stats_.estimated_error = -1.0;
+  const bool controlled = params_.order == 0 && params_.error_samples > 0;
+  const double aim = error_aim * params_.accuracy, floor_error = 1e-14;  // below: round-off
+  const double default_decay = std::pow(theta_, default_decay_exponent);
+  // the order at which an error e at order p falls to `aim` with the given decay per order
+  auto predict = [&](int p, double e, double decay) {
+    const double steps = std::ceil(std::log(aim / std::max(e, floor_error)) / std::log(decay) - 1e-9);
+    return int(std::clamp(p + steps, 1.0, double(detail::max_expansion_order)));
+  };
+  int p = order_;
+  if (controlled) {
+    t.sample_exact(std::max(std::size_t(params_.error_samples), min_sample_pairs / n + 1), spheres);
+    lap(stats_.seconds_sample);
+    p = last_error_ > 0.0 ? predict(last_order_, last_error_, default_decay)
+                          : std::max(pilot_min_order, order_for(aim, pilot_error_constant));
+  }
+  int p_before = 0;
+  double e_before = 0.0;
+  for (;;) {
+    t.far_field(p);
+    ++stats_.far_passes;
+    double seconds = 0.0;
+    lap(seconds);
+    stats_.seconds_far += seconds;
+    if (!controlled) break;
+    const double error = t.sampled_error(!potential.empty());
+    lap(seconds);
+    stats_.seconds_sample += seconds;
+    stats_.estimated_error = error;
+    last_order_ = p, last_error_ = std::max(error, floor_error);
+    if (error <= error_accept * params_.accuracy || p == detail::max_expansion_order) break;
+    double decay = default_decay;
+    if (p_before > 0 && e_before > floor_error && error > floor_error)
+      decay = std::clamp(std::pow(error / e_before, 1.0 / (p - p_before)), 0.2, 0.95);
+    p_before = p, e_before = error;
+    p = std::max(p + 1, predict(p, error, decay));
+  }
+  order_ = p;
+
+  // 5. Back to input order and SI: E scales as 1/length², φ as 1/length.
   const double kE = coulomb_constant_ * t.inv_size * t.inv_size, kphi = coulomb_constant_ * t.inv_size;
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t i = t.order[s];
-    field[i] = kE * Vec3(t.ex[s], t.ey[s], t.ez[s]);
-    if (!potential.empty()) potential[i] = kphi * t.phi[s];
+    field[i] = kE * Vec3(t.ex[s] + t.far_x[s], t.ey[s] + t.far_y[s], t.ez[s] + t.far_z[s]);
+    if (!potential.empty()) potential[i] = kphi * (t.phi[s] + t.far_phi[s]);
   }
-  stats_.cells = n_cells;
+  stats_.cells = t.cells.size();
   stats_.leaves = t.leaves.size();
   stats_.m2l = t.m2l_source.size();
   stats_.p2p_pairs = 0;
@@ -511,6 +682,11 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
       stats_.p2p_pairs += std::size_t(t.cells[a].end - t.cells[a].begin) *
                           (t.cells[t.p2p_source[l]].end - t.cells[t.p2p_source[l]].begin);
   stats_.rebuilt = rebuild;
+}
+
+int FastMultipole::order_for(double error, double constant) const {
+  const double p = std::ceil(std::log(error / constant) / std::log(theta_));
+  return int(std::clamp(p, 1.0, double(detail::max_expansion_order)));
 }
 
 }  // namespace clog::electrostatics

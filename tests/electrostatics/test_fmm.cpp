@@ -79,6 +79,22 @@ Result fmm_against_direct(const Charges& c, const FmmParams& params) {
   return {testing::relative_l2_error(E, E_ref), testing::relative_l2_error(phi, phi_ref), E};
 }
 
+// Charges on a plane (z = 20 μm) in a 100 μm square: the near field carries most of |E|.
+Charges plane(std::size_t n, bool mixed, Rng& rng) {
+  Charges c;
+  for (std::size_t i = 0; i < n; ++i) {
+    c.x.emplace_back(rng.uniform(0, 1e-4), rng.uniform(0, 1e-4), 2e-5);
+    c.q.push_back(mixed ? rng.uniform(-1e-15, 1e-15) : rng.uniform(0.5e-15, 1.5e-15));
+  }
+  return c;
+}
+
+// The same set with charges of both signs, uniform in [−1, 1] fC.
+Charges mixed_signs(Charges c, Rng& rng) {
+  for (double& q : c.q) q = rng.uniform(-1e-15, 1e-15);
+  return c;
+}
+
 }  // namespace
 
 // Requested 1e-3, 1e-6, 1e-9 with the default leaf size, and 1e-3, 1e-6 in a deep tree (leaf
@@ -119,6 +135,75 @@ TEST_CASE("FMM meets the requested accuracy on a charged cake on a fiber surface
   check_accuracy(cylinder_surface(2500, rng));
 }
 
+// Issue 14: with the order from the error control, the achieved relative L2 error (the larger of
+// field and potential) lies between 0.01 × and 1 × the request for every request from 1e-3 to
+// 1e-10, on 3-D uniform, Plummer and cake sets and on a plane, with charges of one sign and of
+// both; 10 000 charges (measured: 0.029 … 0.85 × the request at 5000 and 20 000 charges). The
+// sampled estimate it reports is within a factor 3 of the achieved error (measured 0.48 … 1.2 at
+// 5000 and 20 000 charges).
+TEST_CASE("FMM error control: the achieved error lies between 0.01 and 1 times the request") {
+  Rng rng(45);
+  const std::size_t n = 10000;
+  const Charges like[] = {uniform(n, rng), plummer(n, rng), cylinder_surface(n, rng), plane(n, false, rng)};
+  const char* names[] = {"uniform", "plummer", "cake on a fiber", "plane"};
+  for (int set = 0; set < 4; ++set)
+    for (const bool mixed : {false, true}) {
+      const Charges c = mixed ? mixed_signs(like[set], rng) : like[set];
+      std::vector<Vec3> E_ref(n), E(n);
+      std::vector<double> phi_ref(n), phi(n);
+      DirectSum(eps).compute({c.x, c.q, {}}, E_ref, phi_ref);
+      for (const double accuracy : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
+        INFO(names[set] << (mixed ? ", mixed signs" : ", one sign") << ", requested " << accuracy);
+        FastMultipole fmm({.permittivity = eps, .accuracy = accuracy});
+        fmm.compute({c.x, c.q, {}}, E, phi);
+        const double achieved =
+            std::max(testing::relative_l2_error(E, E_ref), testing::relative_l2_error(phi, phi_ref));
+        INFO("order " << fmm.order() << ", achieved " << achieved << ", estimated " << fmm.stats().estimated_error);
+        CHECK(achieved <= accuracy);
+        CHECK(achieved >= 0.01 * accuracy);
+        CHECK(fmm.stats().estimated_error == Approx(achieved).epsilon(0).margin(2 * achieved));  // ≤ 3×
+        CHECK(fmm.stats().estimated_error >= achieved / 3);
+      }
+    }
+}
+
+// A second call on a similar set starts from the first call's (order, error): one far-field
+// pass, the error still in the window; without a potential the control holds the field alone.
+TEST_CASE("FMM error control: repeated calls take one pass; field only") {
+  Rng rng(46);
+  const std::size_t n = 10000;
+  const Charges c = mixed_signs(uniform(n, rng), rng);
+  std::vector<Vec3> E_ref(n), E(n);
+  std::vector<double> phi_ref(n), phi(n);
+  DirectSum(eps).compute({c.x, c.q, {}}, E_ref, phi_ref);
+  for (const double accuracy : {1e-4, 1e-7}) {
+    INFO("requested " << accuracy);
+    FastMultipole fmm({.permittivity = eps, .accuracy = accuracy});
+    fmm.compute({c.x, c.q, {}}, E, phi);
+    fmm.compute({c.x, c.q, {}}, E, phi);
+    CHECK(fmm.stats().far_passes == 1);
+    const double achieved = std::max(testing::relative_l2_error(E, E_ref), testing::relative_l2_error(phi, phi_ref));
+    CHECK(achieved <= accuracy);
+    CHECK(achieved >= 0.01 * accuracy);
+    FastMultipole field_only({.permittivity = eps, .accuracy = accuracy});
+    field_only.compute({c.x, c.q, {}}, E, {});
+    const double field_error = testing::relative_l2_error(E, E_ref);
+    CHECK(field_error <= accuracy);
+    CHECK(field_error >= 0.01 * accuracy);
+  }
+}
+
+// The a-priori rule (error_samples = 0) keeps the bound's margin: at or below the request.
+TEST_CASE("FMM without error control: the a-priori rule meets the request") {
+  Rng rng(47);
+  const Charges c = plummer(5000, rng);
+  for (const double accuracy : {1e-3, 1e-6}) {
+    const Result r = fmm_against_direct(c, {.permittivity = eps, .accuracy = accuracy, .error_samples = 0});
+    CHECK(r.field_error <= accuracy);
+    CHECK(r.potential_error <= accuracy);
+  }
+}
+
 TEST_CASE("FMM: two charges are Coulomb's law to round-off") {
   const Charges c{{Vec3(0, 0, 0), Vec3(3e-6, -4e-6, 12e-6)}, {2e-15, -5e-15}, {}};
   std::vector<Vec3> E(2);
@@ -154,6 +239,8 @@ TEST_CASE("FMM hard cases: line, plane, coincident charges") {
     line.q.push_back(rng.uniform(0.5e-15, 1.5e-15));  // one sign, as on the cake
     plane.q.push_back(rng.uniform(0.5e-15, 1.5e-15));
   }
+  // On a line the nearest neighbours carry nearly all of |E|: the field error is ≤ 1e-13 even at
+  // the pilot's order, so only the upper bound is asked of it (the plane's window is tested above).
   for (const double accuracy : {1e-3, 1e-6, 1e-9}) {
     CHECK(fmm_against_direct(line, {.permittivity = eps, .accuracy = accuracy}).field_error <= accuracy);
     CHECK(fmm_against_direct(plane, {.permittivity = eps, .accuracy = accuracy}).field_error <= accuracy);
@@ -251,6 +338,7 @@ TEST_CASE("FMM rejects bad parameters with the parameter's name") {
   CHECK_THROWS_WITH(FastMultipole({.order = 41}), Catch::Contains("order"));
   CHECK_THROWS_WITH(FastMultipole({.opening_angle = 1.5}), Catch::Contains("opening_angle"));
   CHECK_THROWS_WITH(FastMultipole({.leaf_size = -1}), Catch::Contains("leaf_size"));
+  CHECK_THROWS_WITH(FastMultipole({.error_samples = -1}), Catch::Contains("error_samples"));
   CHECK_THROWS_WITH(FastMultipole({.reuse_distance = -1}), Catch::Contains("reuse_distance"));
   CHECK_THROWS_WITH(FastMultipole({.permittivity = 0}), Catch::Contains("permittivity"));
 }

@@ -18,16 +18,24 @@ namespace clog::electrostatics {
 /// `accuracy` unless given.
 struct FmmParams {
   double permittivity = units::vacuum_permittivity;  ///< ε, F/m (> 0)
-  /// Target relative L2 error of the field over all charges (1e-12 ≤ accuracy ≤ 0.1). Sets
-  /// θ = 0.65 and p = ⌈ln(accuracy / C) / ln θ⌉ with C = 0.25 (1.5 below 16 charges per leaf),
-  /// and for requests needing p > 30 keeps p = 30 and takes θ = (accuracy / C)^{1/30} (see
-  /// FastMultipole); ignored for a knob given explicitly below. From 1e-7 up it also lets the
-  /// near field refine 1/r by one Newton step (relative error ≤ 1.7e-8 in 1/r³) instead of to
-  /// full precision.
+  /// Target relative L2 error of the field (and of φ) over all charges (1e-12 ≤ accuracy ≤ 0.1).
+  /// With `order` 0 the order is chosen for it by the error measured on a sample
+  /// (`error_samples`): the achieved error lies between about 0.03 × and 1 × the request
+  /// (FastMultipole). θ = 0.65, shrunk for requests finer than p = 30 is expected to reach. When
+  /// compute() is not asked for φ, the field alone is held to it. From 1e-7 up it also lets the near field refine 1/r by one Newton step (relative
+  /// error ≤ 1.7e-8 in 1/r³) instead of to full precision.
   double accuracy = 1e-6;
   int order = 0;           ///< expansion order p (1 … 40); 0: from accuracy
   double opening_angle = 0.0;  ///< θ of the acceptance criterion (0 < θ < 1); 0: from accuracy
-  int leaf_size = 0;       ///< most charges in a leaf cell (1 … 4096); 0: 2p² within [64, 512]
+  /// most charges in a leaf cell (1 … 4096); 0: 2p² for the expected order p, within [128, 512]
+  /// ([64, 512] without error control)
+  int leaf_size = 0;
+  /// Error control: the charges (0 … 65536; at least 2^23 / N) at which each compute() evaluates
+  /// the exact field by the direct sum (cost: that many × N pairs) to measure the achieved error and raise the
+  /// order until it meets the request. 0: no control, the a-priori rule p = ⌈ln(accuracy / C) /
+  /// ln θ⌉ with the bound's C = 0.25 (1.5 below 16 charges per leaf), which lands 1e2 … 1e4
+  /// below the request on most distributions. Ignored when `order` is given.
+  int error_samples = 256;
   /// Tree reuse for slowly changing scenes (the deposited cake), m: while no charge has moved
   /// more than this since the tree was built, the tree, its cell radii and the interaction lists
   /// are kept (the acceptance criterion was applied to radii grown by this margin, so the error
@@ -47,21 +55,40 @@ struct FmmParams {
 /// (Greengard & Rokhlin 1987, Theorem 3.2 for the two-sided expansion; Dehnen 2014, Sec. 4.2).
 /// Each accepted pair gets its own order p' = ⌈p ln θ / ln ρ⌉ ≤ p, ρ = (R_A + R_B)/d, so that
 /// ρ^{p'} ≤ θ^p: every M2L meets the bound of the worst accepted pair, at a fraction of the cost
-/// for well-separated ones (the lists are sorted by p' and M2L runs eight sources at a time; from
-/// p' = 10 up by rotation of the expansions to the z axis, O(p³), White & Head-Gordon 1996).
-/// The relative L2 field error over all charges then behaves as C θ^p; measured at θ = 0.5,
-/// p = 6 … 16 (2500 charges): C = 1e-4 … 1.2e-2 for uniform, Plummer and cylinder-surface
-/// charges, ≤ 1e-10 on a line, up to 0.083 with 400 coincident charges in a cloud, and 0.24 … 0.69
-/// with one charge per leaf (every pair through the expansions); at θ = 0.65, 1e5 uniform
-/// charges: C = 1.5e-3 … 3.3e-3, 2500 charges in a deep tree: ≤ 1e-2. The order rule
-/// p = ⌈ln(accuracy / C) / ln θ⌉ therefore takes C = 0.25 (a margin of 3 over the worst case
-/// with leaves of 16 or more charges) and C = 1.5 for smaller leaves; the easy cases then land two
-/// to three orders of magnitude below the request (a user who knows the distribution sets `order`
-/// directly: at θ = 0.65, p = 23 gives 1.1e-7 on 1e5 uniform charges). The default θ = 0.65
-/// balances the near field (P2P, which a larger θ shrinks) against the O(p⁴) M2L and the O(p²)
-/// P2M/L2P per charge (which it makes more expensive); θ from 0.6 to 0.7 costs the same within
-/// 10 % at 1e5 charges and 1e-7 (benchmarks/README.md). tests/electrostatics/test_fmm.cpp
-/// checks that the achieved error stays at or below the request. Open boundaries. Coordinates are
+/// for well-separated ones (the lists are sorted by ρ, so by p' at any p, and M2L runs eight
+/// sources at a time; from p' = 10 up by rotation of the expansions to the z axis, O(p³), White &
+/// Head-Gordon 1996).
+///
+/// **Error control.** The relative L2 error over all charges behaves as C θ^p, but C depends on
+/// the distribution by four orders of magnitude (measured at θ = 0.65, 2e4 charges: ≈ 1e-6 on a
+/// plane, 4e-4 for uniform charges, up to 3e-3 for a Plummer cluster or a cake on a fiber; on a
+/// line the nearest neighbours carry |E| and the error is ≤ 1e-11 at any order), so no a-priori
+/// rule can land within a factor 100 of a request. The order is therefore chosen by measurement:
+/// each compute() evaluates the exact E and φ at a sample of the charges (`error_samples`, spread
+/// evenly over the tree; at least 2^23 / N of them) by the direct sum, computes the near field
+/// once and the far field at a first order, and estimates the achieved error as
+/// [(N/S) Σ_sample |ΔE|²]^{1/2} / [Σ_all |E|²]^{1/2} (and the same for φ when it is asked for;
+/// the larger of the two). While it exceeds half the request the far field is redone at the order
+/// predicted for a fifth of the request. The first call starts from a cheap pilot order; later
+/// calls start from the last call's order and error, and take one pass while the scene changes
+/// slowly. Measured on uniform, Plummer, cake and plane sets of 5000 and 20 000 charges (one sign
+/// and both signs, requests 1e-3 … 1e-10): achieved 0.029 … 0.85 × the request, the estimate
+/// within 0.48 … 1.2 of it; 2 passes on a first call (3 for a few requests ≤ 1e-8), 1 on the next.
+/// Exceptions, below 0.01 × the request: a line at any request and a plane's field alone at
+/// requests ≥ 1e-4 (the pilot's order already beats them), and fewer than about 5000 charges (the
+/// leaves hold most pairs; the direct sum is cheaper there, and `auto` takes it). `stats()`
+/// reports the estimate. With `error_samples` = 0 the order follows the a-priori rule of the
+/// bound, p = ⌈ln(accuracy / 0.25) / ln θ⌉, at or below the request on every set tested but
+/// 1e2 … 1e4 below it on most.
+///
+/// **Cost.** θ = 0.65 (shrunk to reach a request that p = 30 would not at C = 1e-3); the leaf
+/// size is 2p² within [128, 512] for the final order expected from C = 1e-3, so that low orders
+/// get smaller leaves (at a request of 1e-3 on 3e4 charges in the paper's box, leaves of 128 to
+/// 256 are the fastest, 32 three times slower: the P2P kernel runs ~1e9 pairs/s, so the near field
+/// is cheap; benchmarks/README.md, "FMM: the price of accuracy"). The sample's direct sum costs
+/// max(256 N, 2^23) pair interactions, 2–5 % of the evaluation at 1e5 charges.
+/// tests/electrostatics/test_fmm.cpp checks the window and the estimate. Open boundaries.
+/// Coordinates are
 /// rescaled to the root cell internally, so SI lengths of any size are fine. Work buffers and the
 /// tree are kept between calls and grow only. OpenMP over the cells of a level (P2M, M2M, L2L),
 /// the M2L targets and the leaves (L2P), each writing only its own cell; the near field takes
@@ -96,16 +123,21 @@ class FastMultipole final : public FieldSolver {
   std::string name() const override { return "fmm"; }
   void compute(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) override;
 
-  int order() const { return order_; }                  ///< p
+  /// p: the order of the last compute() (before the first, the a-priori rule's)
+  int order() const { return order_; }
   double opening_angle() const { return theta_; }       ///< θ
   int leaf_size() const { return leaf_size_; }
   /// Counts of the last compute(): cells, leaves, M2L and P2P interactions, whether the tree
-  /// was rebuilt (false: reused within reuse_distance), and wall time of its phases (s): tree and
-  /// lists, P2M + M2M, M2L, L2L + L2P, P2P.
+  /// was rebuilt (false: reused within reuse_distance), the far-field passes the error control
+  /// took and its estimate of the achieved relative L2 error (−1: not controlled), and wall
+  /// time of its phases (s): tree and lists, near field (P2P), far field (P2M, M2M, M2L, L2L,
+  /// L2P; all passes), error control (the sample's direct sums and the estimates).
   struct Stats {
     std::size_t cells = 0, leaves = 0, m2l = 0, p2p_pairs = 0;
     bool rebuilt = true;
-    double seconds_tree = 0, seconds_upward = 0, seconds_m2l = 0, seconds_l2p = 0, seconds_near = 0;
+    int far_passes = 0;
+    double estimated_error = -1.0;
+    double seconds_tree = 0, seconds_near = 0, seconds_far = 0, seconds_sample = 0;
   };
   Stats stats() const { return stats_; }
 
@@ -116,6 +148,9 @@ class FastMultipole final : public FieldSolver {
   double theta_;
   int leaf_size_;
   double coulomb_constant_;
+  int last_order_ = 0;       // the last controlled pass: its order and sampled error (0: none)
+  double last_error_ = 0.0;
+  int order_for(double error, double constant) const;  // ⌈ln(error / C) / ln θ⌉ in [1, 40]
   std::unique_ptr<Tree> tree_;
   Stats stats_;
 };
