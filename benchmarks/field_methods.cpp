@@ -168,8 +168,8 @@ double sampled_error(const Charges& c, const std::vector<Vec3>& field, int count
   return std::sqrt(num / den);
 }
 
-/// The relative L2 error of `field` over all charges, estimated on `count` random charges
-/// (seeded, independent of the FMM's own sample): [(N/S) Σ_sample |E − E_exact|²]^{1/2} over
+/// The relative L2 error of `field` over all charges, exact when `sample` holds every charge,
+/// else estimated on it (random, seeded, independent of the FMM's own sample): [(N/S) Σ_sample |E − E_exact|²]^{1/2} over
 /// [Σ_all |E|²]^{1/2} (the norm from `field` itself: a sample would miss the closest pairs that
 /// dominate it). The exact E at the sample by the direct sum, 2 threads.
 double sampled_error_all_norm(const Charges& c, const std::vector<Vec3>& field, const std::vector<std::size_t>& sample,
@@ -210,7 +210,7 @@ void fmm_price(const Options& opt) {
   std::vector<int> threads(std::begin(thread_counts), std::end(thread_counts));
   csv << clog::bench::csv_header(clog::bench::join_threads(threads))
       << ", charges uniform in [-1;1] fC in a cube of edge 10 um N^(1/3), field and potential; "
-         "achieved_error over all charges estimated on 2000 random charges against the direct sum\n";
+         "achieved_error over all charges against the direct sum (N = 1e6: estimated on 20000 random charges)\n";
   csv << "n,threads,requested_accuracy,achieved_error,estimated_error,order,passes,seconds,first_call_seconds,parameters\n";
   csv.precision(6);
   std::printf("%8s %7s %9s %14s %14s %5s %6s %9s %10s\n", "n", "threads", "requested", "achieved", "estimated",
@@ -219,9 +219,15 @@ void fmm_price(const Options& opt) {
     if (nd > opt.max_n) break;
     const auto n = std::size_t(nd);
     const Charges c = random_charges(n, Vec3::Constant(1e-5 * std::cbrt(nd)), -1e-15, 1e-15, 17);
-    std::mt19937_64 rng(5);
-    std::vector<std::size_t> sample(2000);
-    for (std::size_t& i : sample) i = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    // the reference: every charge up to 1e5 (the exact relative L2 error), 20 000 random ones above
+    std::vector<std::size_t> sample;
+    if (n <= 100000) {
+      for (std::size_t i = 0; i < n; ++i) sample.push_back(i);
+    } else {
+      std::mt19937_64 rng(5);
+      sample.resize(20000);
+      for (std::size_t& i : sample) i = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    }
     omp_set_num_threads(2);
     const std::vector<Vec3> exact = exact_at(c, sample);
     std::vector<Vec3> field;

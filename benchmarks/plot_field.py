@@ -12,6 +12,10 @@ order: the Pareto front of each method); right, achieved against requested error
 y = x (points above it missed the request).
 Reads DIR/field_reuse.csv; writes DIR/field_reuse.png: wall time per evaluation for the FMM
 rebuilt each time and with the deposited cake's field reused.
+Reads DIR/fmm_price.csv; writes DIR/fmm_price.png: the FMM's price of accuracy at N = 1e5 and
+1e6, wall time against the achieved relative L2 field error (requests 1e-3 ... 1e-10 with the
+error control; later calls solid, first calls hollow; 1 and 2 threads), with the exafmm-t and
+FMM3D anchors of issue 14 (measured on this machine by the issue's author).
 """
 import os
 
@@ -98,6 +102,48 @@ def plot_accuracy(out):
     save(fig, header, 5.5, os.path.join(out, "field_accuracy.png"))
 
 
+# Issue 14's anchors on this machine, uniform random charges, field and potential:
+# (N, threads, seconds, achieved error)
+PRICE_ANCHORS = {"exafmm-t, order 8": [(1e5, 1, 0.39, 1.1e-7), (1e5, 2, 0.21, 1.1e-7), (1e6, 1, 11.2, 1.1e-7),
+                                       (1e6, 2, 6.5, 1.1e-7)],
+                 "FMM3D, eps 1e-6": [(1e5, 1, 1.48, 7.5e-8), (1e5, 2, 0.78, 7.5e-8), (1e6, 1, 17.4, 7.0e-8),
+                                     (1e6, 2, 10.1, 7.0e-8)]}
+
+
+def plot_price(out):
+    rows, header = read(os.path.join(out, "fmm_price.csv"))
+    if not rows:
+        print(f"plot_field.py: no fmm_price.csv in {out}; no price plot")
+        return
+    sizes = sorted({int(r["n"]) for r in rows})
+    fig, axes = plt.subplots(1, len(sizes), figsize=(6 * len(sizes), 4.8), squeeze=False)
+    for ax, n in zip(axes[0], sizes):
+        for threads, color in ((1, "tab:green"), (2, "tab:blue")):
+            sel = sorted((r for r in rows if int(r["n"]) == n and int(r["threads"]) == threads),
+                         key=lambda r: float(r["achieved_error"]))
+            if not sel:
+                continue
+            err = [float(r["achieved_error"]) for r in sel]
+            ax.plot(err, [float(r["seconds"]) for r in sel], marker="o", color=color,
+                    label=f"libclog FMM, {threads} thr. (later call)")
+            ax.plot(err, [float(r["first_call_seconds"]) for r in sel], marker="o", color=color,
+                    markerfacecolor="none", linestyle=":", label=f"libclog FMM, {threads} thr. (first call)")
+            for r, e in zip(sel, err):
+                ax.annotate(f"{float(r['requested_accuracy']):.0e}".replace("e-0", "e-"),
+                            (e, float(r["seconds"])), fontsize=6, xytext=(3, 3), textcoords="offset points")
+        for (name, pts), marker in zip(PRICE_ANCHORS.items(), ("*", "P")):
+            for threads, color in ((1, "tab:green"), (2, "tab:blue")):
+                sel = [p for p in pts if p[0] == n and p[1] == threads]
+                ax.plot([p[3] for p in sel], [p[2] for p in sel], marker=marker, linestyle="none",
+                        markersize=11, color=color, markeredgecolor="black",
+                        label=f"{name}, {threads} thr." if sel else None)
+        ax.set_xscale("log")
+        log_axes(ax, "achieved relative L2 error of E", "wall time of one evaluation (E and phi), s",
+                 f"FMM price of accuracy, N = {n:.0e} (labels: requested)", log_y=True)
+        ax.legend(fontsize=6)
+    save(fig, header, 5.5, os.path.join(out, "fmm_price.png"))
+
+
 def plot_reuse(out):
     rows, header = read(os.path.join(out, "field_reuse.csv"))
     if not rows:
@@ -119,4 +165,4 @@ def plot_reuse(out):
 
 
 if __name__ == "__main__":
-    plot_common.main(__doc__.splitlines()[0], plot_scaling, plot_accuracy, plot_reuse)
+    plot_common.main(__doc__.splitlines()[0], plot_scaling, plot_accuracy, plot_reuse, plot_price)

@@ -19,7 +19,7 @@
 // Methods: direct and fmm (open boundaries, --periodic none); ewald and pme (--periodic xyz, the
 // box [0, LX]×[0, LY]×[0, LZ] periodic; or --periodic yz, the paper's scene: periodic in y and z
 // with periods LY, LZ, open in x, the charges within LX of the smallest x). auto picks the direct
-// sum for small open systems and the FMM above clog::electrostatics::fmm_crossover_charges, and
+// sum for small open systems and the FMM above clog::electrostatics::fmm_crossover_charges(accuracy), and
 // PME (Ewald for fewer than 1000 charges) for periodic ones. --check compares the field with the
 // exact direct sum on a sample of up to 1000 charges (open boundaries only).
 //

@@ -42,7 +42,7 @@ std::unique_ptr<FieldSolver> make_field_solver(const FieldMethodParams& p) {
   }
   const bool big = p.expected_charges >= mesh_from_charges;
   if (method == "auto") {
-    if (p.periodicity == Periodicity::none) method = p.expected_charges > fmm_crossover_charges ? "fmm" : "direct";
+    if (p.periodicity == Periodicity::none) method = p.expected_charges > fmm_crossover_charges(p.accuracy) ? "fmm" : "direct";
     else method = big ? "pme" : "ewald";
   }
   const Vec3 box = p.box_hi - p.box_lo;

@@ -16,7 +16,11 @@ using namespace clog::electrostatics;
 TEST_CASE("make_field_solver: auto follows the periodicity and the number of charges") {
   const Vec3 hi(3e-4, 3e-5, 4e-5);
   CHECK(make_field_solver({.expected_charges = 100})->name() == "direct sum");
-  CHECK(make_field_solver({.expected_charges = 10 * fmm_crossover_charges})->name() == "fmm");
+  CHECK(make_field_solver({.expected_charges = 10 * fmm_crossover_charges(1e-6)})->name() == "fmm");
+  // the crossover rises with the FMM's order at fine requests (measured 8000 … 16 000 at 1e-8)
+  CHECK(make_field_solver({.accuracy = 1e-8, .expected_charges = 8000})->name() == "direct sum");
+  CHECK(make_field_solver({.accuracy = 1e-8, .expected_charges = 16000})->name() == "fmm");
+  CHECK(make_field_solver({.accuracy = 1e-4, .expected_charges = 8000})->name() == "fmm");
   CHECK(make_field_solver({.periodicity = Periodicity::yz, .box_hi = hi, .expected_charges = 100})->name() ==
         "slab ewald (periodic yz)");
   CHECK(make_field_solver({.periodicity = Periodicity::yz, .box_hi = hi, .expected_charges = 100000})->name() ==

@@ -4,6 +4,7 @@
 /// the one place where "direct", "fmm", "ewald", "pme" and "auto" are turned into a FieldSolver
 /// (used by CoulombEffect and the clog_field example).
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -41,14 +42,18 @@ struct FieldMethodParams {
   bool cache_deposited = false;
 };
 
-/// Above this many charges "auto" picks the FMM over the direct sum in open space: the measured
-/// crossover at requested accuracy 1e-6 (order 29 by the rule) on one core is about 3e3 to 5e3
-/// charges (FMM 0.040 s against 0.054 s at 1e4; below 3e3 at accuracy 1e-3;
-/// benchmarks/README.md).
-inline constexpr std::size_t fmm_crossover_charges = 5000;
+/// Above this many charges "auto" picks the FMM over the direct sum in open space, for a
+/// requested accuracy: 5000 down to 1e-6, then 5000 (1e-6 / accuracy)^0.2 (12 600 at 1e-8) as the
+/// FMM's order grows. Measured on one core with the error-controlled FMM (uniform charges, field
+/// and potential): at 1e-3 … 1e-6 the FMM takes 0.016–0.019 s against the direct sum's 0.011 s at
+/// 4000 charges and 0.033–0.049 s against 0.057 s at 8000; at 1e-8 0.026–0.064 s against 0.011 and
+/// 0.057 s at 4000 and 8000, 0.14 s against 0.23 s at 16 000 (benchmarks/README.md).
+inline std::size_t fmm_crossover_charges(double accuracy) {
+  return accuracy >= 1e-6 ? 5000 : std::size_t(5000.0 * std::pow(1e-6 / accuracy, 0.2));
+}
 
 /// The solver for `params`. A periodicity with images open or shell: ImageSum (method direct or
-/// auto; the box's periodic axes as its period box). Otherwise, "auto": open — DirectSum below fmm_crossover_charges, else
+/// auto; the box's periodic axes as its period box). Otherwise, "auto": open — DirectSum below fmm_crossover_charges(accuracy), else
 /// FastMultipole; yz — SlabEwald (classic Ewald below 1000 charges, PME above); xyz — Ewald below
 /// 1000 charges, ParticleMeshEwald above. An explicit method must suit the periodicity: direct and
 /// fmm are open-boundary; ewald and pme are xyz, or yz through SlabEwald. With cache_deposited the
