@@ -1,5 +1,6 @@
 #include "clog/electrostatics/slab_ewald.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -28,8 +29,10 @@ SlabEwald::SlabEwald(const SlabParams& p) : params_(p) {
                      : std::max(p.period_y, p.period_z) * std::log(3.0 / p.accuracy) / (2.0 * units::pi) +
                            0.25 * thickness;
   box_x_ = thickness + gap_;
+  // (floored at the finest request the 3D solvers take: at accuracy < 3e-12 the solver's third of
+  // the budget is 1e-12, which Ewald and PME meet with margin)
   EwaldParams e{.box = Vec3(box_x_, p.period_y, p.period_z), .permittivity = p.permittivity,
-                .accuracy = p.accuracy / 3.0};
+                .accuracy = std::max(p.accuracy / 3.0, min_accuracy)};
   if (p.mesh) inner_ = std::make_unique<ParticleMeshEwald>(PmeParams{.ewald = e});
   else inner_ = std::make_unique<Ewald>(e);
 }

@@ -144,6 +144,26 @@ TEST_CASE("periodic yz, open x: invariant under translations along y and z") {
   CHECK(testing::relative_l2_error(E_shifted, E) <= 1e-6);  // PME's grid moves: within its accuracy
 }
 
+// The finest request every method takes (min_accuracy = 1e-12) is accepted by the slab too (its
+// inner Ewald once got a third of it, 3.3e-13, and refused), and it is met: classic slab Ewald at
+// 1e-12 against slab PME at 1e-12, two independent 3D solvers, within 1e-11.
+TEST_CASE("periodic yz, open x: the finest request, 1e-12, is accepted and met") {
+  Rng rng(9);
+  std::vector<Vec3> x;
+  std::vector<double> q;
+  for (int i = 0; i < 30; ++i) {
+    x.emplace_back(rng.uniform(0, X), rng.uniform(0, Ly), rng.uniform(0, Lz));
+    q.push_back(rng.uniform(-1e-15, 1e-15));
+  }
+  std::vector<Vec3> E_ewald(x.size()), E_pme(x.size());
+  SlabEwald({.x_min = 0, .x_max = X, .period_y = Ly, .period_z = Lz, .permittivity = eps, .accuracy = min_accuracy})
+      .compute({x, q, {}}, E_ewald, {});
+  SlabEwald({.x_min = 0, .x_max = X, .period_y = Ly, .period_z = Lz, .permittivity = eps, .accuracy = min_accuracy,
+             .mesh = true})
+      .compute({x, q, {}}, E_pme, {});
+  CHECK(testing::relative_l2_error(E_pme, E_ewald) <= 1e-11);
+}
+
 TEST_CASE("periodic yz, open x: bad input is refused with the parameter's name") {
   CHECK_THROWS_WITH(SlabEwald({.x_min = 1, .x_max = 0, .period_y = Ly, .period_z = Lz}), Catch::Contains("x_max"));
   CHECK_THROWS_WITH(SlabEwald({.x_min = 0, .x_max = X, .period_y = 0, .period_z = Lz}), Catch::Contains("period_y"));
