@@ -11,7 +11,10 @@ A run is one call of clog_clogging (the scene) with its own folder. The engine
     series.csv (every 10th row: thin_series), run.log and the snapshots, and deletes the large files (checkpoint, ParaView
     frames), so that the folder can be committed (the gas snapshots, .gas, are git-ignored);
   - keeps manifest.csv (run id, figure, parameters, seed, status, wall time, folder) up to date,
-    rewritten atomically after every change.
+    rewritten atomically after every change;
+  - parks an interrupted run for a later sitting on another machine (park): its checkpoint
+    compressed into resume.ckpt.xz (about 40 % of final.ckpt), which git keeps with the run's
+    series.csv and run.txt; a run without final.ckpt but with resume.ckpt.xz continues from it.
 A measurement is one call of a measuring tool (clog_capture, clog_voronoi) on a finished run's
 snapshots; its small result (a CSV the figures read) is written atomically, so a measurement whose
 result exists is skipped and one whose snapshot is missing waits for its run.
@@ -19,6 +22,7 @@ Standard library only (matplotlib is needed by the figures, not here).
 """
 import csv
 import json
+import lzma
 import os
 import re
 import shutil
@@ -37,6 +41,7 @@ from clog_vtk import read_series  # noqa: E402
 MANIFEST_COLUMNS = ["run_id", "figure", "kappa_q", "particle_radius_um", "adhesion", "t_end", "seed", "options",
                     "status", "wall_s", "folder"]
 KEPT = {"series.csv", "summary.json", "final_particles.csv", "run.log", "run.txt"}
+PARKED = "resume.ckpt.xz"  # an interrupted run's checkpoint, compressed, for a sitting elsewhere (park)
 # The rule by which the runs count N_dep, and so N* and the clogging instant (analysis::DepositFinder;
 # docs/reproduction.md, "N_dep"). A finished run of an earlier rule is stale: it runs again (its
 # dynamics are the same, its counts are not). 2: a particle stays deposited while it stays connected.
@@ -127,6 +132,11 @@ class Campaign:
         command = [str(self.build / "bin" / "clog_clogging"), "--output", str(folder)] + run.arguments()
         (folder / "summary.json").unlink(missing_ok=True)  # a stale run's (finished() said so)
         checkpoint = folder / "final.ckpt"
+        if not checkpoint.exists() and (folder / PARKED).exists():  # parked in an earlier sitting
+            temporary = folder / "final.ckpt.tmp"
+            with lzma.open(folder / PARKED, "rb") as src, open(temporary, "wb") as dst:
+                shutil.copyfileobj(src, dst)
+            os.replace(temporary, checkpoint)
         resumed = checkpoint.exists() and (folder / "run.txt").exists()
         command += ["--restart", str(checkpoint)] if resumed else ["--overwrite"]
         self.record(run, "running")
@@ -234,6 +244,24 @@ def measure_all(build, measurements, jobs):
 def part_log(folder):
     """The log of a run while it is not finished (beside its folder, which --overwrite may empty)."""
     return folder.parent / (folder.name + ".log.part")
+
+
+def park(out):
+    """Compresses the checkpoint of every interrupted run under out/runs into its resume.ckpt.xz
+    (written atomically), so that committing the folder's small files lets a later sitting on a
+    fresh machine continue it; returns the run ids parked. Run it after the campaign has stopped
+    (its runs write final.ckpt when interrupted)."""
+    parked = []
+    for folder in sorted((Path(out) / "runs").glob("*")):
+        checkpoint = folder / "final.ckpt"
+        if not checkpoint.exists() or (folder / "summary.json").exists():
+            continue
+        temporary = folder / (PARKED + ".tmp")
+        with open(checkpoint, "rb") as src, lzma.open(temporary, "wb", preset=6) as dst:
+            shutil.copyfileobj(src, dst)
+        os.replace(temporary, folder / PARKED)
+        parked.append(folder.name)
+    return parked
 
 
 def summarise(run, folder, wall):

@@ -6,10 +6,13 @@ what the PNG shows (examples/10_paper/README.md; scripts/reproduce_paper.sh call
     paper.py measure [--only fig2,...] [--quick] [--jobs N] [--out DIR] [--build DIR]
     paper.py plot    [--only fig2,...] [--quick] [--out DIR]
     paper.py status  [--out DIR]
+    paper.py park    [--out DIR]
 
 run executes the runs the figures need (campaign.py: parallel, resumable, a manifest), then the
 measurements on their snapshots, then draws the figures; measure makes the measurements that the
-finished runs allow and draws (it starts no run: safe beside a running campaign). --quick: fewer seeds and shorter windows,
+finished runs allow and draws (it starts no run: safe beside a running campaign); park, after a
+stopped campaign, compresses each interrupted run's checkpoint into its resume.ckpt.xz so that
+committing the run folders lets a later sitting on a fresh machine continue them. --quick: fewer seeds and shorter windows,
 to show the pipeline working. The figures (--only):
   fig2        Fig. 2(a, c): side views at t~ = 120, k/k0 against t~, kappa_q = 0, 0.079, 0.14 (fig2.py)
   fig2_rp2.5  the same at r_p = 2.5 um, the size Fig. 2's Re = 0.087 points to
@@ -46,7 +49,7 @@ FIGURES = {  # name: (its runs, its measurements on their snapshots, its plot)
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("command", choices=["run", "measure", "plot", "status"])
+    parser.add_argument("command", choices=["run", "measure", "plot", "status", "park"])
     parser.add_argument("--only", default=",".join(FIGURES), help="comma-separated figures (default: all)")
     parser.add_argument("--quick", action="store_true", help="fewer seeds, shorter windows")
     parser.add_argument("--jobs", type=int, default=2, help="runs at once (one core each)")
@@ -73,6 +76,11 @@ def main():
         for r in runs_of(f):
             kept = runs.setdefault(r.run_id, r)
             kept.figures = sorted(set(kept.figures) | set(r.figures))
+    if a.command == "park":
+        parked = campaign.park(out)
+        print(f"[campaign] parked {len(parked)} interrupted run(s): {' '.join(parked) or '-'}; commit their "
+              f"folders' resume.ckpt.xz, series.csv and run.txt to continue them elsewhere")
+        return
     if a.command == "status":
         engine = campaign.Campaign(out, a.build, a.jobs)
         for run in runs.values():
