@@ -142,7 +142,7 @@ struct FastMultipole::Tree {
   void traverse(double theta);
   void assign_orders(int p);
   void far_field(int p);
-  void near_field(bool spheres, bool newton);
+  void near_field(bool spheres, bool newton, bool with_potential);
   void sample_exact(std::size_t count, bool spheres);
   double sampled_error(bool with_potential) const;
   void interact(std::uint32_t a, std::uint32_t b, double theta);
@@ -437,10 +437,10 @@ void FastMultipole::Tree::far_field(int p) {
   });
 }
 
-// The near field into ex … phi: each pair of leaves once (mutual kernel; a leaf with itself
-// one-sided). Threads take contiguous, equal-cost runs of the pair list and sum into their own
+// The near field into ex … phi (φ only `with_potential`: the field-only kernels skip its
+// operations): each pair of leaves once (mutual kernel; a leaf with itself one-sided). Threads take contiguous, equal-cost runs of the pair list and sum into their own
 // buffers (deterministic for a given thread count).
-void FastMultipole::Tree::near_field(bool spheres, bool newton) {
+void FastMultipole::Tree::near_field(bool spheres, bool newton, bool with_potential) {
   for (auto* v : {&ex, &ey, &ez, &phi}) v->assign(n, 0.0);
   // Thread 0 adds to ex … phi directly, the others to their own buffers, summed after.
   const int threads = thread_count(near_pairs.size(), 16);
@@ -453,19 +453,20 @@ void FastMultipole::Tree::near_field(bool spheres, bool newton) {
     double* sx = th == 0 ? ex.data() : sums;
     double* sy = th == 0 ? ey.data() : sums + n;
     double* sz = th == 0 ? ez.data() : sums + 2 * n;
-    double* sp = th == 0 ? phi.data() : sums + 3 * n;
+    double* sp = !with_potential ? nullptr : th == 0 ? phi.data() : sums + 3 * n;
     for (std::size_t k = first; k < (th + 1 == nth ? near_pairs.size() : last); ++k) {
       const auto [a, b] = near_pairs[k];
       const Cell& A = cells[a];
       const Cell& B = cells[b];
       const std::size_t a0 = A.begin, s0 = B.begin;
-      const detail::TargetArrays targets{&x[a0], &y[a0], &z[a0], spheres ? &r[a0] : nullptr, sx + a0, sy + a0, sz + a0, sp + a0};
+      const detail::TargetArrays targets{&x[a0], &y[a0], &z[a0], spheres ? &r[a0] : nullptr, sx + a0, sy + a0, sz + a0,
+                                         sp ? sp + a0 : nullptr};
       const detail::SourceArrays sources{&x[s0], &y[s0], &z[s0], &q[s0], spheres ? &r[s0] : nullptr};
       if (a == b)
         detail::p2p(targets, A.end - A.begin, sources, B.end - B.begin, 0);
       else
-        detail::p2p_mutual(targets, &q[a0], A.end - A.begin, sources, {sx + s0, sy + s0, sz + s0, sp + s0},
-                           B.end - B.begin, newton);
+        detail::p2p_mutual(targets, &q[a0], A.end - A.begin, sources,
+                           {sx + s0, sy + s0, sz + s0, sp ? sp + s0 : nullptr}, B.end - B.begin, newton);
     }
   });
   for (int th = 1; th < threads; ++th) {
@@ -616,7 +617,7 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
   }
 
   // 3. The near field, once: it does not depend on the order.
-  t.near_field(spheres, params_.accuracy >= newton_accuracy);
+  t.near_field(spheres, params_.accuracy >= newton_accuracy, !potential.empty());
   lap(stats_.seconds_near);
 
   // 4. The far field. With the order from the accuracy and error_samples > 0, the order is

@@ -88,7 +88,7 @@ void ImageSum::compute(const ChargeSet& c, std::span<Vec3> field, std::span<doub
   parallel_for(blocks, 2, [&](std::size_t b) {
     const std::size_t i0 = b * block, nt = std::min(block, n - i0);
     const detail::TargetArrays targets{x + i0, y + i0, z + i0, spheres ? r + i0 : nullptr,
-                                       ex + i0, ey + i0, ez + i0, phi + i0};
+                                       ex + i0, ey + i0, ez + i0, potential.empty() ? nullptr : phi + i0};
     if (shell) detail::p2p(targets, nt, sources, ns, std::ptrdiff_t(i0));
     else detail::p2p_minimum_image(targets, nt, sources, n, std::ptrdiff_t(i0), period);
   });

@@ -49,7 +49,7 @@ void p2p_portable(const TargetArrays& t, std::size_t nt, const SourceArrays& s, 
     t.ex[i] += ex;
     t.ey[i] += ey;
     t.ez[i] += ez;
-    t.phi[i] += 0.5 * phi;
+    if (t.phi) t.phi[i] += 0.5 * phi;
   }
 }
 
@@ -67,9 +67,11 @@ void p2p_mutual_portable(const TargetArrays& t, const double* tq, std::size_t nt
       const double inv3 = inv * inv * inv, g = 0.5 * (3.0 * rho2 - r2) * inv3;
       const double qf = s.q[j] * inv3, w = qi * inv3;
       ex += qf * dx, ey += qf * dy, ez += qf * dz, phi += s.q[j] * g;
-      o.ex[j] -= w * dx, o.ey[j] -= w * dy, o.ez[j] -= w * dz, o.phi[j] += qi * g;
+      o.ex[j] -= w * dx, o.ey[j] -= w * dy, o.ez[j] -= w * dz;
+      if (o.phi) o.phi[j] += qi * g;
     }
-    t.ex[i] += ex, t.ey[i] += ey, t.ez[i] += ez, t.phi[i] += phi;
+    t.ex[i] += ex, t.ey[i] += ey, t.ez[i] += ez;
+    if (t.phi) t.phi[i] += phi;
   }
 }
 
@@ -83,7 +85,8 @@ void p2p_mutual_portable(const TargetArrays& t, const double* tq, std::size_t nt
 // 1/ρ from the 14-bit vrsqrt14pd estimate refined by one fourth-order step,
 // y = y₀ (1 + e/2 + 3e²/8 + 5e³/16), e = 1 − ρ² y₀² (relative error ≤ 0.28 e⁴ < 2⁻⁵⁷).
 // MinImage: each displacement reduced to its nearest image (Wrap; vrndscalepd to nearest).
-template <bool Radii, bool MinImage = false>
+// Potential: also φ (false: the field alone, t.phi unused).
+template <bool Radii, bool Potential, bool MinImage = false>
 __attribute__((target("avx512f,fma"))) void p2p_avx512(const TargetArrays& t, std::size_t nt,
                                                         const SourceArrays& s, std::size_t ns,
                                                         std::ptrdiff_t self_offset, const Wrap& w = {}) {
@@ -141,9 +144,9 @@ __attribute__((target("avx512f,fma"))) void p2p_avx512(const TargetArrays& t, st
         ex[a] = _mm512_fmadd_pd(qf, dx, ex[a]);
         ey[a] = _mm512_fmadd_pd(qf, dy, ey[a]);
         ez[a] = _mm512_fmadd_pd(qf, dz, ez[a]);
-        if constexpr (Radii)  // q (3ρ² − r²)/ρ³, halved at the end
+        if constexpr (Potential && Radii)  // q (3ρ² − r²)/ρ³, halved at the end
           ph[a] = _mm512_fmadd_pd(qf, _mm512_fmsub_pd(three, rho2, r2), ph[a]);
-        else  // ρ = r: q/r
+        else if constexpr (Potential)  // ρ = r: q/r
           ph[a] = _mm512_add_pd(ph[a], q_inv);
       }
     }
@@ -153,7 +156,7 @@ __attribute__((target("avx512f,fma"))) void p2p_avx512(const TargetArrays& t, st
       if (!valid[a]) break;
       double* out[4] = {t.ex + i, t.ey + i, t.ez + i, t.phi + i};
       const __m512d sums[4] = {ex[a], ey[a], ez[a], _mm512_mul_pd(phi_scale, ph[a])};
-      for (int c = 0; c < 4; ++c)
+      for (int c = 0; c < (Potential ? 4 : 3); ++c)
         _mm512_mask_storeu_pd(out[c], valid[a],
                               _mm512_add_pd(_mm512_maskz_loadu_pd(valid[a], out[c]), sums[c]));
     }
@@ -162,7 +165,7 @@ __attribute__((target("avx512f,fma"))) void p2p_avx512(const TargetArrays& t, st
 
 // One target (broadcast xi … ri) against the eight sources of a vector (mask `valid`): the
 // target's sums ex … ph and the sources' sums sx … sp updated (Newton's third law).
-template <bool Radii, bool Newton>
+template <bool Radii, bool Newton, bool Potential>
 __attribute__((target("avx512f,fma"), always_inline)) inline void mutual_block(
     __m512d xi, __m512d yi, __m512d zi, __m512d qi, __m512d ri, __m512d xj, __m512d yj, __m512d zj,
     __m512d qj, __m512d rj, __mmask8 valid, __m512d& ex, __m512d& ey, __m512d& ez, __m512d& ph,
@@ -190,7 +193,8 @@ __attribute__((target("avx512f,fma"), always_inline)) inline void mutual_block(
   sx = _mm512_fnmadd_pd(w, dx, sx);
   sy = _mm512_fnmadd_pd(w, dy, sy);
   sz = _mm512_fnmadd_pd(w, dz, sz);
-  if constexpr (Radii) {  // g = (3ρ² − r²)/(2ρ³)
+  if constexpr (!Potential) {
+  } else if constexpr (Radii) {  // g = (3ρ² − r²)/(2ρ³)
     const __m512d g = _mm512_mul_pd(_mm512_mul_pd(half, inv3), _mm512_fmsub_pd(_mm512_set1_pd(3.0), rho2, r2));
     ph = _mm512_fmadd_pd(qj, g, ph);
     sp = _mm512_fmadd_pd(qi, g, sp);
@@ -207,7 +211,7 @@ __attribute__((target("avx512f,fma"), always_inline)) inline void mutual_block(
 // pointers: with arrays of accumulators GCC 12 stored every accumulator to the stack in each
 // iteration, and reloaded the sum pointers (possible aliasing), which made the mutual form no
 // faster than the one-sided one.
-template <bool Radii, bool Newton>
+template <bool Radii, bool Newton, bool Potential>
 __attribute__((target("avx512f,fma"))) void p2p_mutual_avx512(const TargetArrays& t, const double* tq,
                                                                std::size_t nt, const SourceArrays& s,
                                                                const SumArrays& o, std::size_t ns) {
@@ -235,19 +239,22 @@ __attribute__((target("avx512f,fma"))) void p2p_mutual_avx512(const TargetArrays
                     zj = _mm512_maskz_loadu_pd(valid, szp + j), qj = _mm512_maskz_loadu_pd(valid, sqp + j);
       const __m512d rj = Radii ? _mm512_maskz_loadu_pd(valid, srp + j) : zero;
       __m512d sx = _mm512_maskz_loadu_pd(valid, oex + j), sy = _mm512_maskz_loadu_pd(valid, oey + j),
-              sz = _mm512_maskz_loadu_pd(valid, oez + j), sp = _mm512_maskz_loadu_pd(valid, ophi + j);
-      mutual_block<Radii, Newton>(xa, ya, za, qa, ra, xj, yj, zj, qj, rj, valid, exa, eya, eza, pha, sx, sy, sz, sp);
-      mutual_block<Radii, Newton>(xb, yb, zb, qb, rb, xj, yj, zj, qj, rj, valid, exb, eyb, ezb, phb, sx, sy, sz, sp);
+              sz = _mm512_maskz_loadu_pd(valid, oez + j);
+      __m512d sp = Potential ? _mm512_maskz_loadu_pd(valid, ophi + j) : zero;
+      mutual_block<Radii, Newton, Potential>(xa, ya, za, qa, ra, xj, yj, zj, qj, rj, valid, exa, eya, eza, pha, sx, sy, sz, sp);
+      mutual_block<Radii, Newton, Potential>(xb, yb, zb, qb, rb, xj, yj, zj, qj, rj, valid, exb, eyb, ezb, phb, sx, sy, sz, sp);
       _mm512_mask_storeu_pd(oex + j, valid, sx);
       _mm512_mask_storeu_pd(oey + j, valid, sy);
       _mm512_mask_storeu_pd(oez + j, valid, sz);
-      _mm512_mask_storeu_pd(ophi + j, valid, sp);
+      if constexpr (Potential) _mm512_mask_storeu_pd(ophi + j, valid, sp);
     }
     t.ex[i0] += _mm512_reduce_add_pd(exa), t.ey[i0] += _mm512_reduce_add_pd(eya);
-    t.ez[i0] += _mm512_reduce_add_pd(eza), t.phi[i0] += _mm512_reduce_add_pd(pha);
+    t.ez[i0] += _mm512_reduce_add_pd(eza);
+    if constexpr (Potential) t.phi[i0] += _mm512_reduce_add_pd(pha);
     if (second) {
       t.ex[i1] += _mm512_reduce_add_pd(exb), t.ey[i1] += _mm512_reduce_add_pd(eyb);
-      t.ez[i1] += _mm512_reduce_add_pd(ezb), t.phi[i1] += _mm512_reduce_add_pd(phb);
+      t.ez[i1] += _mm512_reduce_add_pd(ezb);
+      if constexpr (Potential) t.phi[i1] += _mm512_reduce_add_pd(phb);
     }
   }
 }
@@ -266,8 +273,9 @@ void p2p(const TargetArrays& t, std::size_t nt, const SourceArrays& s, std::size
          std::ptrdiff_t self_offset) {
 #ifdef CLOG_P2P_X86
   if (have_avx512()) {
-    if (t.r && s.r) p2p_avx512<true>(t, nt, s, ns, self_offset);
-    else if (!t.r && !s.r) p2p_avx512<false>(t, nt, s, ns, self_offset);
+    const bool phi = t.phi != nullptr;
+    if (t.r && s.r) phi ? p2p_avx512<true, true>(t, nt, s, ns, self_offset) : p2p_avx512<true, false>(t, nt, s, ns, self_offset);
+    else if (!t.r && !s.r) phi ? p2p_avx512<false, true>(t, nt, s, ns, self_offset) : p2p_avx512<false, false>(t, nt, s, ns, self_offset);
     else p2p_portable(t, nt, s, ns, self_offset);
     return;
   }
@@ -279,10 +287,14 @@ void p2p_mutual(const TargetArrays& t, const double* tq, std::size_t nt, const S
                 const SumArrays& o, std::size_t ns, bool newton) {
 #ifdef CLOG_P2P_X86
   if (have_avx512()) {
-    if (t.r && s.r)
-      newton ? p2p_mutual_avx512<true, true>(t, tq, nt, s, o, ns) : p2p_mutual_avx512<true, false>(t, tq, nt, s, o, ns);
-    else if (!t.r && !s.r)
-      newton ? p2p_mutual_avx512<false, true>(t, tq, nt, s, o, ns) : p2p_mutual_avx512<false, false>(t, tq, nt, s, o, ns);
+    // the eight combinations of radii, Newton step and potential (t.phi and o.phi both set or both null)
+    const bool phi = t.phi != nullptr;
+    auto run = [&]<bool Radii>() {
+      if (newton) phi ? p2p_mutual_avx512<Radii, true, true>(t, tq, nt, s, o, ns) : p2p_mutual_avx512<Radii, true, false>(t, tq, nt, s, o, ns);
+      else phi ? p2p_mutual_avx512<Radii, false, true>(t, tq, nt, s, o, ns) : p2p_mutual_avx512<Radii, false, false>(t, tq, nt, s, o, ns);
+    };
+    if (t.r && s.r) run.template operator()<true>();
+    else if (!t.r && !s.r) run.template operator()<false>();
     else p2p_mutual_portable(t, tq, nt, s, o, ns);
     return;
   }
@@ -297,8 +309,11 @@ void p2p_minimum_image(const TargetArrays& t, std::size_t nt, const SourceArrays
     if (period[a] > 0.0) w.L[a] = period[a], w.inv[a] = 1.0 / period[a];
 #ifdef CLOG_P2P_X86
   if (have_avx512()) {
-    if (t.r && s.r) p2p_avx512<true, true>(t, nt, s, ns, self_offset, w);
-    else if (!t.r && !s.r) p2p_avx512<false, true>(t, nt, s, ns, self_offset, w);
+    const bool phi = t.phi != nullptr;
+    if (t.r && s.r)
+      phi ? p2p_avx512<true, true, true>(t, nt, s, ns, self_offset, w) : p2p_avx512<true, false, true>(t, nt, s, ns, self_offset, w);
+    else if (!t.r && !s.r)
+      phi ? p2p_avx512<false, true, true>(t, nt, s, ns, self_offset, w) : p2p_avx512<false, false, true>(t, nt, s, ns, self_offset, w);
     else p2p_portable<true>(t, nt, s, ns, self_offset, w);
     return;
   }

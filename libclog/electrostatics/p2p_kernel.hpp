@@ -24,7 +24,7 @@ struct TargetArrays {
   double* ex;
   double* ey;
   double* ez;
-  double* phi;
+  double* phi;  ///< null: the field alone (the potential's operations skipped)
 };
 
 /// For targets i ∈ [0, nt) and sources j ∈ [0, ns): E_i += Σ_j q_j f_ij (x_i − x_j),
@@ -49,7 +49,7 @@ struct SumArrays {
   double* ex;
   double* ey;
   double* ez;
-  double* phi;
+  double* phi;  ///< null exactly when the targets' phi is null
 };
 /// `newton`: 1/ρ from the 14-bit estimate and one Newton step, relative error ≤ 1.5·2⁻²⁸ ≈ 5.6e-9
 /// (10 % fewer operations; for FMM requests of 1e-7 and coarser) instead of full precision.

@@ -124,3 +124,39 @@ TEST_CASE("electrostatics input is validated") {
   std::vector<Vec3> E(3);
   CHECK_THROWS_WITH(DirectSum(eps).compute({x, q, {}}, E, {}), Catch::Contains("3 positions but 2 charges"));
 }
+
+// Without a potential the kernels skip its operations (issue 14, the field-only path); the field
+// they give is the same floating-point computation, so it must equal the field computed with the
+// potential bit for bit: the direct sum (points and spheres), the image sums (open, shell) and the
+// FMM at a given order (its near field through the one-sided and the mutual kernels).
+TEST_CASE("the field alone equals the field computed with the potential, bit for bit") {
+  Rng rng(12);
+  const std::size_t n = 3000;
+  std::vector<Vec3> x;
+  std::vector<double> q, r;
+  for (std::size_t i = 0; i < n; ++i) {
+    x.emplace_back(rng.uniform(0, 3e-4), rng.uniform(0, 3e-5), rng.uniform(0, 4e-5));
+    q.push_back(rng.uniform(-1e-15, 1e-15));
+    r.push_back(rng.uniform(0.5e-6, 1.5e-6));
+  }
+  const double eps = 8.85e-12;
+  auto same_field = [&](FieldSolver& solver, const ChargeSet& c) {
+    std::vector<Vec3> with(n), alone(n);
+    std::vector<double> phi(n);
+    solver.compute(c, with, phi);
+    solver.compute(c, alone, {});
+    for (std::size_t i = 0; i < n; ++i) REQUIRE(alone[i] == with[i]);
+  };
+  for (const bool spheres : {false, true}) {
+    INFO((spheres ? "spheres" : "point charges"));
+    const ChargeSet c{x, q, spheres ? std::span<const double>(r) : std::span<const double>()};
+    DirectSum direct(eps);
+    same_field(direct, c);
+    for (const ImageTreatment images : {ImageTreatment::open, ImageTreatment::shell}) {
+      ImageSum sum({.images = images, .box_lo = Vec3::Zero(), .box_hi = Vec3(3e-4, 3e-5, 4e-5), .permittivity = eps});
+      same_field(sum, c);
+    }
+    FastMultipole fmm({.permittivity = eps, .order = 10, .leaf_size = 64});
+    same_field(fmm, c);
+  }
+}
