@@ -297,26 +297,7 @@ int main(int argc, char** argv) try {
   fluid::SteadyReport steady;
   {
     ScopedTimer timer(gas_timers, t_steady);
-    const double h = par.grid_spacing_in_rp * rp;
-    const Domain slab_domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 2 * h), {false, true, true});
-    fluid::GasSolver slab(slab_domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0),
-                          {&gas_fiber}, {.spacing = h, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
-    const fluid::SteadyReport slab_steady = slab.solve_steady(1e-7, 5000);
-    if (!slab_steady.converged) throw Error("the clean pore's gas (z slab) did not reach a steady state");
-    const fluid::StaggeredGrid& g = gas.grid();
-    const fluid::StaggeredGrid& sg = slab.grid();
-    for (int d = 0; d < 2; ++d)
-      for (std::size_t f = 0; f < g.face_count(d); ++f) {
-        const fluid::Index3 F = g.face_coords(d, f);
-        gas.velocity()[d][f] = slab.velocity()[d][sg.face_index(d, F[0], F[1], 0)];
-      }
-    std::fill(gas.velocity()[2].begin(), gas.velocity()[2].end(), 0.0);
-    for (std::size_t c = 0; c < g.cell_count(); ++c) {
-      const fluid::Index3 C = g.cell_coords(c);
-      gas.pressure()[c] = slab.pressure()[sg.cell_index(C[0], C[1], 0)];
-    }
-    steady = gas.solve_steady(1e-6, 5000);
-    steady.steps += slab_steady.steps;
+    steady = fluid::solve_steady_z_invariant(gas, {.slab_tolerance = 1e-7, .tolerance = 1e-6, .max_steps = 5000});
   }
   const double dp0 = gas.pressure_drop(0);
   fmt::print("Example 08: the clogging scene, r_p = {:.3g} m, kappa_q = {}, gamma = {} J/m2 (Ad = {:.3g}), phi = {}\n",

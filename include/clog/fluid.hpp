@@ -8,3 +8,4 @@
 #include "clog/fluid/multigrid_cg.hpp"
 #include "clog/fluid/staggered_grid.hpp"
 #include "clog/fluid/velocity_stencil.hpp"
+#include "clog/fluid/z_invariant_steady.hpp"

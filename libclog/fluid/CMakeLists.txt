@@ -5,4 +5,5 @@ clog_add_module(fluid
     multigrid_cg.cpp
     staggered_grid.cpp
     velocity_stencil.cpp
+    z_invariant_steady.cpp
   PUBLIC_DEPENDS clog::core)

@@ -4,4 +4,5 @@ clog_add_test_suite(fluid
     test_cylinder_array.cpp
     test_pore.cpp
     test_pressure_solver.cpp
+    test_z_invariant_steady.cpp
   LIBS clog::fluid Eigen3::Eigen)

@@ -75,6 +75,7 @@ class GasSolver {
   const GasProperties& properties() const { return gas_; }
   const FlowBoundaries& boundaries() const { return boundaries_; }
   const ObstacleSet& obstacles() const { return obstacles_; }
+  const GasSolverSettings& settings() const { return settings_; }  ///< as constructed
 
   /// Face velocities v_f (m/s) and cell pressures P (Pa; P = 0 just beyond outflow faces).
   const FaceField& velocity() const { return velocity_; }
