@@ -187,9 +187,10 @@ int main(int argc, char** argv) try {
   const Vec3 fiber_axis_point(par.fiber_x_in_rp * rp, 0.0, 0.0);
   const double h = par.grid_spacing_in_rp * rp;
   const Domain gas_domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 2 * h), {false, true, true});
-  const CylinderWall gas_fiber(fiber_axis_point, Vec3(0, 0, 1), par.fiber_radius());
+  // One fiber for the gas (no-slip obstacle) and the particles (Step 5's Simulation shares it).
+  const auto fiber = std::make_shared<const CylinderWall>(fiber_axis_point, Vec3(0, 0, 1), par.fiber_radius());
   fluid::GasSolver gas(gas_domain, {.viscosity = par.gas_viscosity, .density = par.gas_density},
-                       fluid::FlowBoundaries::inlet_outlet_x(par.inlet_velocity), {&gas_fiber}, {.spacing = h});
+                       fluid::FlowBoundaries::inlet_outlet_x(par.inlet_velocity), {fiber.get()}, {.spacing = h});
   const fluid::SteadyReport steady = gas.solve_steady(1e-7, 5000);
   const double dp0 = gas.pressure_drop(0);
   fmt::print("Gas: {}×{}×{} cells of {:.3g} m, steady after {} steps{}; clean-pore ΔP0 = {:.4g} Pa, "
@@ -220,7 +221,7 @@ int main(int argc, char** argv) try {
   numerics.time_step = 0.9 * stable;   // s
   numerics.neighbor_skin = rp;         // m: rebuilds every ~12 steps at U0
   Simulation sim(domain, numerics);
-  sim.add_wall(std::make_unique<CylinderWall>(fiber_axis_point, Vec3(0, 0, 1), par.fiber_radius()));
+  sim.add_wall(fiber);
   for (auto& e : effects) sim.add_effect(std::move(e));
 
   // Step 6: the inlet — particles enter at x = r_p with the gas velocity.

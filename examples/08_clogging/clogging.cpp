@@ -281,16 +281,17 @@ int main(int argc, char** argv) try {
   claim_output_folder(par);  // before the first expensive step: a refused folder costs nothing
   const double rp = par.rp;
 
-  // Step 1: the pore and its fiber.
+  // Step 1: the pore and its fiber: one wall, the gas's no-slip obstacle and the particles'
+  // contact wall (the gas holds a pointer to it, the Simulation shares its ownership).
   const Domain domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 40 * rp), {false, true, true});
   const Vec3 axis(par.fiber_x_in_rp * rp, 0.0, 0.0);
-  const CylinderWall gas_fiber(axis, Vec3(0, 0, 1), par.rf());
+  const auto fiber = std::make_shared<const CylinderWall>(axis, Vec3(0, 0, 1), par.rf());
 
   // Step 2: the gas, steady in the clean pore; k0 = μ U0 X / ΔP0. The linear solves of the time
   // steps stop at 1e-8 relative residual: ΔP then changes by < 1e-6 relative between solves.
   TimerTable gas_timers;
   const std::size_t t_steady = gas_timers.add("gas: clean pore steady state");
-  fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {&gas_fiber},
+  fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {fiber.get()},
                        {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
   // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
   // two cells thick — a tenth of the cost — copied into every z layer, and polished in 3-D.
@@ -347,7 +348,7 @@ int main(int argc, char** argv) try {
                            .rest_force = par.rest_force_in_stokes * stokes_drag};
   }
   Simulation sim(domain, stepping);
-  sim.add_wall(std::make_unique<CylinderWall>(axis, Vec3(0, 0, 1), par.rf()));
+  sim.add_wall(fiber);
   sim.add_effect(std::move(contact));
   drag::DragEffect& drag_effect = static_cast<drag::DragEffect&>(sim.add_effect(std::move(drag)));
   if (q != 0.0) {

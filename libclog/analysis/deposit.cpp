@@ -4,14 +4,14 @@
 
 namespace clog::analysis {
 
-bool touches_a_wall(std::span<const std::unique_ptr<Wall>> walls, const Domain& domain, const Vec3& x, double r) {
+bool touches_a_wall(std::span<const std::shared_ptr<const Wall>> walls, const Domain& domain, const Vec3& x, double r) {
   for (const auto& wall : walls)
     if (wall->proximity(x, domain).distance <= 1.01 * r) return true;
   return false;
 }
 
 std::size_t DepositFinder::mark(ParticleStore& p, const Domain& domain, const NeighborList& list,
-                                std::span<const std::unique_ptr<Wall>> walls, double speed_limit) {
+                                std::span<const std::shared_ptr<const Wall>> walls, double speed_limit) {
   require_positive("DepositFinder::mark", "speed_limit", speed_limit);
   const std::size_t n = p.size();
   if (n == 0) return 0;

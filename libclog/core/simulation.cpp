@@ -56,7 +56,7 @@ std::uint64_t Simulation::add_particle(const NewParticle& p) {
   return particles_.add(wrapped);
 }
 
-const Wall& Simulation::add_wall(std::unique_ptr<Wall> wall) {
+const Wall& Simulation::add_wall(std::shared_ptr<const Wall> wall) {
   if (!wall) throw Error("Simulation::add_wall: null wall");
   wall->check_fits(domain_);
   walls_.push_back(std::move(wall));

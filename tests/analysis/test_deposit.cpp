@@ -9,7 +9,7 @@ using namespace clog;
 TEST_CASE("the deposit is the clusters that came to rest touching a wall, and stay connected") {
   const double r = 1e-6, slow = 1e-3;
   const Domain domain(Vec3(-20e-6, -20e-6, 0), Vec3(20e-6, 20e-6, 40e-6), {true, true, false});
-  std::vector<std::unique_ptr<Wall>> walls;
+  std::vector<std::shared_ptr<const Wall>> walls;
   walls.push_back(std::make_unique<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1)));
   ParticleStore p;
   auto add = [&](double x, double z, double speed) {

@@ -250,7 +250,7 @@ TEST_CASE("the contact forces on a collision set are those of the full pair loop
                .radius = rp, .density = rho});
   NeighborList list(0.5 * rp);
   list.build(p, d);
-  const std::vector<std::unique_ptr<Wall>> walls;
+  const std::vector<std::shared_ptr<const Wall>> walls;
   const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 1.0};
   ContactEffect full_loop(cp), on_set(cp);
   const std::size_t n = p.size();

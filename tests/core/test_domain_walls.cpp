@@ -74,3 +74,18 @@ TEST_CASE("cylinders that do not fit the periodic cell are refused") {
   const CylinderWall oblique(Vec3(10, 0, 0), Vec3(0, 1, 1), 0.5);  // oblique to periodic y and z
   CHECK_THROWS_WITH(oblique.check_fits(d), Catch::Contains("axis_direction.y"));
 }
+
+TEST_CASE("a wall added to a Simulation is shared and serves another holder as the same object") {
+  // One fiber for the particles and the gas (the gas keeps a raw pointer to its obstacles): the
+  // Simulation must hold the caller's object itself and keep it alive after the caller lets go.
+  const Domain d(Vec3(0, -1, 0), Vec3(20, 1, 4), {false, true, true});
+  auto fiber = std::make_shared<const CylinderWall>(Vec3(10, 0, 0), Vec3(0, 0, 1), 0.5);
+  const Wall* gas_obstacle = fiber.get();
+  Simulation sim(d, {.time_step = 1e-6});
+  const Wall& added = sim.add_wall(fiber);
+  CHECK(&added == gas_obstacle);
+  CHECK(sim.walls()[0].get() == gas_obstacle);
+  fiber.reset();  // the Simulation's share keeps the fiber: distance from (10, 0.75, 0) is 0.25
+  CHECK(sim.walls()[0]->proximity(Vec3(10, 0.75, 0), d).distance == Approx(0.25));
+  CHECK_THROWS_WITH(sim.add_wall(nullptr), Catch::Contains("null wall"));
+}

@@ -17,7 +17,7 @@ namespace clog::analysis {
 
 /// Whether a sphere at x of radius r touches a wall: its centre within 1 % of r of the surface
 /// (the one contact rule of the deposit and of example 08's drag budget).
-bool touches_a_wall(std::span<const std::unique_ptr<Wall>> walls, const Domain& domain, const Vec3& x, double r);
+bool touches_a_wall(std::span<const std::shared_ptr<const Wall>> walls, const Domain& domain, const Vec3& x, double r);
 
 /// Marks the deposit with flag_deposited and returns its size: the clusters of touching (within
 /// 1 % of contact) candidates that touch a wall (union–find over the neighbour list's pairs),
@@ -29,7 +29,7 @@ bool touches_a_wall(std::span<const std::unique_ptr<Wall>> walls, const Domain& 
 class DepositFinder {
  public:
   std::size_t mark(ParticleStore& particles, const Domain& domain, const NeighborList& neighbors,
-                   std::span<const std::unique_ptr<Wall>> walls, double speed_limit);
+                   std::span<const std::shared_ptr<const Wall>> walls, double speed_limit);
 
  private:
   std::vector<std::uint32_t> parent_;  // union–find forest, reused between calls

@@ -33,7 +33,7 @@ struct CollisionSet {
 struct StepContext {
   const Domain& domain;
   const NeighborList* neighbors;  ///< null unless some registered effect asked for neighbours
-  std::span<const std::unique_ptr<Wall>> walls;
+  std::span<const std::shared_ptr<const Wall>> walls;
   double time;         ///< s, time at which the forces are evaluated
   double dt;           ///< s, the step of this effect's rate (Δt_p, or Δt_c inside the sub-steps)
   std::uint64_t step;  ///< index of the particle step being completed

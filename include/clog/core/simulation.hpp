@@ -58,8 +58,10 @@ class Simulation {
 
   /// Adds a particle; clog::Error if it lies outside the domain along an open axis or is invalid.
   std::uint64_t add_particle(const NewParticle& p);
-  /// Adds a wall after checking it fits the domain.
-  const Wall& add_wall(std::unique_ptr<Wall> wall);
+  /// Adds a wall after checking it fits the domain. The Simulation shares its ownership, so the
+  /// caller may keep the pointer and hand the same wall to the gas (fluid::GasSolver's obstacles):
+  /// one fiber for particles and gas, alive as long as either holder. A std::unique_ptr converts.
+  const Wall& add_wall(std::shared_ptr<const Wall> wall);
   /// Registers an effect (see clog::Effect); returns a reference to it.
   Effect& add_effect(std::unique_ptr<Effect> effect);
   template <class E, class... Args>
@@ -90,7 +92,7 @@ class Simulation {
   ParticleStore& particles() { return particles_; }
   const ParticleStore& particles() const { return particles_; }
   const Domain& domain() const { return domain_; }
-  std::span<const std::unique_ptr<Wall>> walls() const { return walls_; }
+  std::span<const std::shared_ptr<const Wall>> walls() const { return walls_; }
   const EffectScheduler& effects() const { return effects_; }
   const NeighborList* neighbors() const { return neighbors_ ? &*neighbors_ : nullptr; }
   const InletInjector* inlet() const { return inlet_ ? &*inlet_ : nullptr; }
@@ -128,7 +130,7 @@ class Simulation {
   Domain domain_;
   SimulationParams params_;
   ParticleStore particles_;
-  std::vector<std::unique_ptr<Wall>> walls_;
+  std::vector<std::shared_ptr<const Wall>> walls_;
   EffectScheduler effects_;
   std::optional<NeighborList> neighbors_;
   std::optional<InletInjector> inlet_;
