@@ -281,42 +281,24 @@ int main(int argc, char** argv) try {
   claim_output_folder(par);  // before the first expensive step: a refused folder costs nothing
   const double rp = par.rp;
 
-  // Step 1: the pore and its fiber.
+  // Step 1: the pore and its fiber: one wall, the gas's no-slip obstacle and the particles'
+  // contact wall (the gas holds a pointer to it, the Simulation shares its ownership).
   const Domain domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 40 * rp), {false, true, true});
   const Vec3 axis(par.fiber_x_in_rp * rp, 0.0, 0.0);
-  const CylinderWall gas_fiber(axis, Vec3(0, 0, 1), par.rf());
+  const auto fiber = std::make_shared<const CylinderWall>(axis, Vec3(0, 0, 1), par.rf());
 
   // Step 2: the gas, steady in the clean pore; k0 = μ U0 X / ΔP0. The linear solves of the time
   // steps stop at 1e-8 relative residual: ΔP then changes by < 1e-6 relative between solves.
   TimerTable gas_timers;
   const std::size_t t_steady = gas_timers.add("gas: clean pore steady state");
-  fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {&gas_fiber},
+  fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {fiber.get()},
                        {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
   // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
   // two cells thick — a tenth of the cost — copied into every z layer, and polished in 3-D.
   fluid::SteadyReport steady;
   {
     ScopedTimer timer(gas_timers, t_steady);
-    const double h = par.grid_spacing_in_rp * rp;
-    const Domain slab_domain(Vec3::Zero(), Vec3(300 * rp, 30 * rp, 2 * h), {false, true, true});
-    fluid::GasSolver slab(slab_domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0),
-                          {&gas_fiber}, {.spacing = h, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
-    const fluid::SteadyReport slab_steady = slab.solve_steady(1e-7, 5000);
-    if (!slab_steady.converged) throw Error("the clean pore's gas (z slab) did not reach a steady state");
-    const fluid::StaggeredGrid& g = gas.grid();
-    const fluid::StaggeredGrid& sg = slab.grid();
-    for (int d = 0; d < 2; ++d)
-      for (std::size_t f = 0; f < g.face_count(d); ++f) {
-        const fluid::Index3 F = g.face_coords(d, f);
-        gas.velocity()[d][f] = slab.velocity()[d][sg.face_index(d, F[0], F[1], 0)];
-      }
-    std::fill(gas.velocity()[2].begin(), gas.velocity()[2].end(), 0.0);
-    for (std::size_t c = 0; c < g.cell_count(); ++c) {
-      const fluid::Index3 C = g.cell_coords(c);
-      gas.pressure()[c] = slab.pressure()[sg.cell_index(C[0], C[1], 0)];
-    }
-    steady = gas.solve_steady(1e-6, 5000);
-    steady.steps += slab_steady.steps;
+    steady = fluid::solve_steady_z_invariant(gas, {.slab_tolerance = 1e-7, .tolerance = 1e-6, .max_steps = 5000});
   }
   const double dp0 = gas.pressure_drop(0);
   fmt::print("Example 08: the clogging scene, r_p = {:.3g} m, kappa_q = {}, gamma = {} J/m2 (Ad = {:.3g}), phi = {}\n",
@@ -366,7 +348,7 @@ int main(int argc, char** argv) try {
                            .rest_force = par.rest_force_in_stokes * stokes_drag};
   }
   Simulation sim(domain, stepping);
-  sim.add_wall(std::make_unique<CylinderWall>(axis, Vec3(0, 0, 1), par.rf()));
+  sim.add_wall(fiber);
   sim.add_effect(std::move(contact));
   drag::DragEffect& drag_effect = static_cast<drag::DragEffect&>(sim.add_effect(std::move(drag)));
   if (q != 0.0) {
