@@ -120,8 +120,10 @@ def kappa_plot(out, runs, plt, quick=False):
     ax.set_xlabel(r"$\kappa_q$")
     ax.set_ylabel(r"$N^*$")
     ax.legend(fontsize=7)
+    counts = sorted({p["seeds"] for p in points.values()}) or [0]  # the seeds finished so far
+    seeds = f"{counts[0]}" if counts[0] == counts[-1] else f"{counts[0]}-{counts[-1]}"
     ax.set_title(f"Fig. 3(a): N* against kappa_q, r_p = {main:g} um (St = {stokes_number(main):.2f}), "
-                 f"{len(SEEDS) if not quick else 1} seeds", fontsize=8)
+                 f"{seeds} of {len(SEEDS) if not quick else 1} seeds per kappa_q", fontsize=8)
     fig.tight_layout()
     fig.savefig(out / "fig3a.png", dpi=130)
     write_csv(out / "fig3a.csv", ["kappa_q", "n_star", "clogged"], rows_a,
