@@ -136,15 +136,16 @@ struct FastMultipole::Tree {
   std::vector<double> far_x, far_y, far_z, far_phi;
   // error control: the sampled charges (tree positions) and their exact E, φ (direct sum)
   std::vector<std::uint32_t> sample;
+  std::vector<std::uint8_t> sampled_path;  // 1: a leaf holding a sampled charge, or its ancestor
   std::vector<double> exact;  // the sample's x, y, z, r and exact ex, ey, ez, φ (9 per sample)
 
   void build(const ChargeSet& c, int leaf_size, double reuse_distance);
   void traverse(double theta);
   void assign_orders(int p);
-  void far_field(int p);
+  void far_field(int p, bool sample_only);
   void near_field(bool spheres, bool newton, bool with_potential);
   void sample_exact(std::size_t count, bool spheres);
-  double sampled_error(bool with_potential) const;
+  double sampled_error(bool with_potential, bool sample_only) const;
   void interact(std::uint32_t a, std::uint32_t b, double theta);
   static void to_csr(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t cells,
                      std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& source);
@@ -332,8 +333,10 @@ void FastMultipole::Tree::assign_orders(int p) {
 }
 
 // The far field at order p: P2M in the leaves, M2M up, M2L from the lists, L2L down, L2P into
-// far_x … far_phi (the charges in tree order, scaled; sums without 1/(4π ε)).
-void FastMultipole::Tree::far_field(int p) {
+// far_x … far_phi (the charges in tree order, scaled; sums without 1/(4π ε)). `sample_only`: M2L,
+// L2L and L2P only on the sampled charges' paths (sampled_path; the pilot pass of the error
+// control, a tenth of the M2L at 1e5 charges), zero elsewhere.
+void FastMultipole::Tree::far_field(int p, bool sample_only) {
   const std::size_t ne = expansion_size(p), n_cells = cells.size();
   for (auto* v : {&m_re, &m_im, &l_re, &l_im}) v->resize(n_cells * ne);
   // (each cell's expansions are zeroed by the thread that first writes them, not here)
@@ -379,7 +382,7 @@ void FastMultipole::Tree::far_field(int p) {
     double* li = &l_im[a * ne];
     std::fill_n(lr, ne, 0.0), std::fill_n(li, ne, 0.0);
     const std::uint32_t begin = m2l_begin[a], end = m2l_begin[a + 1];
-    if (begin == end) return;
+    if (begin == end || (sample_only && !sampled_path[a])) return;
     // the list is sorted by slope: orders rise along it, within one between neighbours
     const int p_target = *std::max_element(&m2l_order[begin], &m2l_order[end]);
     thread_local std::vector<double> acc;
@@ -412,6 +415,7 @@ void FastMultipole::Tree::far_field(int p) {
     parallel_dynamic(hi - lo, [&](std::size_t k) {
       const std::size_t ci = lo + k;
       const Cell& cell = cells[ci];
+      if (sample_only && !sampled_path[ci]) return;
       detail::fill_negative(p, &l_re[ci * ne], &l_im[ci * ne]);
       if (cell.leaf()) return;
       double* child_re[8];
@@ -430,6 +434,7 @@ void FastMultipole::Tree::far_field(int p) {
   for (auto* v : {&far_x, &far_y, &far_z, &far_phi}) v->assign(n, 0.0);
   parallel_dynamic(leaves.size(), [&](std::size_t k) {
     const std::uint32_t a = leaves[k];
+    if (sample_only && !sampled_path[a]) return;
     const Cell& A = cells[a];
     const std::size_t b0 = A.begin, nt = A.end - A.begin;
     detail::l2p(&l_re[a * ne], &l_im[a * ne], A.center, 1.0 / A.half, p, &x[b0], &y[b0], &z[b0], nt, &far_x[b0],
@@ -438,8 +443,9 @@ void FastMultipole::Tree::far_field(int p) {
 }
 
 // The near field into ex … phi (φ only `with_potential`: the field-only kernels skip its
-// operations): each pair of leaves once (mutual kernel; a leaf with itself one-sided). Threads take contiguous, equal-cost runs of the pair list and sum into their own
-// buffers (deterministic for a given thread count).
+// operations): each pair of leaves once (mutual kernel; a leaf with itself one-sided). Threads
+// take contiguous, equal-cost runs of the pair list and sum into their own buffers (deterministic
+// for a given thread count).
 void FastMultipole::Tree::near_field(bool spheres, bool newton, bool with_potential) {
   for (auto* v : {&ex, &ey, &ez, &phi}) v->assign(n, 0.0);
   // Thread 0 adds to ex … phi directly, the others to their own buffers, summed after.
@@ -500,6 +506,14 @@ void FastMultipole::Tree::sample_exact(std::size_t count, bool spheres) {
     const std::size_t s = sample[k];
     sx[k] = x[s], sy[k] = y[s], sz[k] = z[s], sr[k] = r[s];
   }
+  // the leaves holding sampled charges and their ancestors
+  sampled_path.assign(cells.size(), 0);
+  for (const std::uint32_t a : leaves)
+    if (std::lower_bound(sample.begin(), sample.end(), cells[a].begin) != std::lower_bound(sample.begin(), sample.end(), cells[a].end))
+      for (std::uint32_t c = a; !sampled_path[c]; c = cells[c].parent) {
+        sampled_path[c] = 1;
+        if (c == 0) break;
+      }
   double* sums = sr + count;
   const detail::SourceArrays sources{x.data(), y.data(), z.data(), q.data(), spheres ? r.data() : nullptr};
   constexpr std::size_t chunk = 16;
@@ -516,18 +530,36 @@ void FastMultipole::Tree::sample_exact(std::size_t count, bool spheres) {
 
 // The relative L2 error of the field over all charges, estimated from the sample:
 // [(n/S) Σ_sample |E − E_exact|²]^{1/2} / [Σ_all |E|²]^{1/2}, and, when the potential is asked
-// for, the same for φ: the larger of the two.
-// The denominators run over all charges (the field's norm is dominated by the few closest pairs,
-// which a sample would miss; the error, a far-field one, is spread evenly).
-double FastMultipole::Tree::sampled_error(bool with_potential) const {
-  double field_norm = 0.0, potential_norm = 0.0, field_err = 0.0, potential_err = 0.0;
-  for (std::size_t s = 0; s < n; ++s) {
-    const double fx = ex[s] + far_x[s], fy = ey[s] + far_y[s], fz = ez[s] + far_z[s], fp = phi[s] + far_phi[s];
-    field_norm += fx * fx + fy * fy + fz * fz;
-    potential_norm += fp * fp;
-  }
+// for, the same for φ: the larger of the two. The denominators run over all charges (the field's
+// norm is dominated by the few closest pairs, which a sample would miss; the error, a far-field
+// one, is spread evenly). `sample_only` (the far field only on the sample's paths): Σ_all |E|² as
+// Σ_all |E_near|² + (n/S) Σ_sample (|E_exact|² − |E_near|²), the near part exact, the rest from
+// the sample.
+double FastMultipole::Tree::sampled_error(bool with_potential, bool sample_only) const {
   const std::size_t count = sample.size();
   const double* sums = exact.data() + 4 * count;  // ex ey ez φ of the sample (sample_exact)
+  const double scale = double(n) / double(std::max<std::size_t>(count, 1));
+  double field_norm = 0.0, potential_norm = 0.0, field_err = 0.0, potential_err = 0.0;
+  if (sample_only) {
+    double near_field = 0.0, near_potential = 0.0, rest_field = 0.0, rest_potential = 0.0;
+    for (std::size_t s = 0; s < n; ++s)
+      near_field += ex[s] * ex[s] + ey[s] * ey[s] + ez[s] * ez[s], near_potential += phi[s] * phi[s];
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t s = sample[k];
+      rest_field += sums[k] * sums[k] + sums[count + k] * sums[count + k] + sums[2 * count + k] * sums[2 * count + k] -
+                    (ex[s] * ex[s] + ey[s] * ey[s] + ez[s] * ez[s]);
+      rest_potential += sums[3 * count + k] * sums[3 * count + k] - phi[s] * phi[s];
+    }
+    // (a negative sampled remainder, possible with opposing near and far fields: the near part alone)
+    field_norm = near_field + std::max(0.0, scale * rest_field);
+    potential_norm = near_potential + std::max(0.0, scale * rest_potential);
+  } else {
+    for (std::size_t s = 0; s < n; ++s) {
+      const double fx = ex[s] + far_x[s], fy = ey[s] + far_y[s], fz = ez[s] + far_z[s], fp = phi[s] + far_phi[s];
+      field_norm += fx * fx + fy * fy + fz * fz;
+      potential_norm += fp * fp;
+    }
+  }
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t s = sample[k];
     const double dx = ex[s] + far_x[s] - sums[k], dy = ey[s] + far_y[s] - sums[count + k],
@@ -535,7 +567,6 @@ double FastMultipole::Tree::sampled_error(bool with_potential) const {
     field_err += dx * dx + dy * dy + dz * dz;
     potential_err += dp * dp;
   }
-  const double scale = double(n) / double(std::max<std::size_t>(sample.size(), 1));
   const double e_field = field_norm > 0.0 ? std::sqrt(scale * field_err / field_norm) : 0.0;
   const double e_potential = potential_norm > 0.0 ? std::sqrt(scale * potential_err / potential_norm) : 0.0;
   return with_potential ? std::max(e_field, e_potential) : e_field;
@@ -646,19 +677,27 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
   }
   int p_before = 0;
   double e_before = 0.0;
+  // the first call's pilot: the far field on the sample's paths only, then always a full pass
+  bool pilot = controlled && last_error_ == 0.0;
   for (;;) {
-    t.far_field(p);
+    t.far_field(p, pilot);
     ++stats_.far_passes;
     double seconds = 0.0;
     lap(seconds);
     stats_.seconds_far += seconds;
     if (!controlled) break;
-    const double error = t.sampled_error(!potential.empty());
+    const double error = t.sampled_error(!potential.empty(), pilot);
     lap(seconds);
     stats_.seconds_sample += seconds;
     stats_.estimated_error = error;
     last_order_ = p, last_error_ = std::max(error, floor_error);
-    if (error <= error_accept * params_.accuracy || p == detail::max_expansion_order) break;
+    const bool met = error <= error_accept * params_.accuracy || p == detail::max_expansion_order;
+    if (pilot && met) {  // the pilot's order will do: its full pass next
+      pilot = false;
+      continue;
+    }
+    pilot = false;
+    if (met) break;
     double decay = default_decay;
     if (p_before > 0 && e_before > floor_error && error > floor_error)
       decay = std::clamp(std::pow(error / e_before, 1.0 / (p - p_before)), 0.2, 0.95);

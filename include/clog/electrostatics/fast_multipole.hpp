@@ -69,9 +69,11 @@ struct FmmParams {
 /// once and the far field at a first order, and estimates the achieved error as
 /// [(N/S) Σ_sample |ΔE|²]^{1/2} / [Σ_all |E|²]^{1/2} (and the same for φ when it is asked for;
 /// the larger of the two). While it exceeds half the request the far field is redone at the order
-/// predicted for a fifth of the request. The first call starts from a cheap pilot order; later
-/// calls start from the last call's order and error, and take one pass while the scene changes
-/// slowly. Measured on uniform, Plummer, cake and plane sets of 5000 and 20 000 charges (one sign
+/// predicted for a fifth of the request. The first call starts with a pilot pass at a low order
+/// whose M2L, L2L and L2P run only on the sampled charges' cells and their ancestors (a tenth of
+/// the M2L at 1e5 charges; the field's norm then from the exact near field plus the sample's
+/// remainder), then takes the full pass at the order it predicts; later calls start from the last
+/// call's order and error, and take one pass while the scene changes slowly. Measured on uniform, Plummer, cake and plane sets of 5000 and 20 000 charges (one sign
 /// and both signs, requests 1e-3 … 1e-10): achieved 0.029 … 0.85 × the request, the estimate
 /// within 0.48 … 1.2 of it; 2 passes on a first call (3 for a few requests ≤ 1e-8), 1 on the next.
 /// Exceptions, below 0.01 × the request: a line at any request and a plane's field alone at
