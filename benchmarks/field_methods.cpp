@@ -149,29 +149,10 @@ double relative_l2_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
   return std::sqrt(num / den);
 }
 
-/// Relative L2 error of `field` against the exact open-boundary sum on `count` sampled charges.
-double sampled_error(const Charges& c, const std::vector<Vec3>& field, int count) {
-  const std::size_t n = c.position.size(), stride = std::max<std::size_t>(1, n / std::size_t(count));
-  const double k = 1.0 / (4.0 * 3.14159265358979323846 * permittivity);
-  double num = 0.0, den = 0.0;
-  for (std::size_t i = 0; i < n; i += stride) {
-    Vec3 e = Vec3::Zero();
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const Vec3 d = c.position[i] - c.position[j];
-      const double r2 = d.squaredNorm();
-      e += c.charge[j] / (r2 * std::sqrt(r2)) * d;
-    }
-    num += (field[i] - k * e).squaredNorm();
-    den += (k * e).squaredNorm();
-  }
-  return std::sqrt(num / den);
-}
-
 /// The relative L2 error of `field` over all charges, exact when `sample` holds every charge,
-/// else estimated on it (random, seeded, independent of the FMM's own sample): [(N/S) Σ_sample |E − E_exact|²]^{1/2} over
-/// [Σ_all |E|²]^{1/2} (the norm from `field` itself: a sample would miss the closest pairs that
-/// dominate it). The exact E at the sample by the direct sum, 2 threads.
+/// else estimated on it (random, seeded, independent of the FMM's own sample):
+/// [(N/S) Σ_sample |E − E_exact|²]^{1/2} over [Σ_all |E|²]^{1/2} (the norm from `field` itself: a
+/// sample would miss the closest pairs that dominate it).
 double sampled_error_all_norm(const Charges& c, const std::vector<Vec3>& field, const std::vector<std::size_t>& sample,
                               const std::vector<Vec3>& exact) {
   double num = 0.0, den = 0.0;
@@ -180,6 +161,7 @@ double sampled_error_all_norm(const Charges& c, const std::vector<Vec3>& field, 
   return std::sqrt(double(c.position.size()) / double(sample.size()) * num / den);
 }
 
+/// The exact open-boundary field at the charges `sample` (direct sum, OpenMP over the sample).
 std::vector<Vec3> exact_at(const Charges& c, const std::vector<std::size_t>& sample) {
   const double k = 1.0 / (4.0 * 3.14159265358979323846 * permittivity);
   std::vector<Vec3> exact(sample.size());
@@ -196,6 +178,19 @@ std::vector<Vec3> exact_at(const Charges& c, const std::vector<std::size_t>& sam
     exact[s] = k * e;
   }
   return exact;
+}
+
+/// Relative L2 error of `field` against the exact open-boundary sum on `count` charges taken at a
+/// fixed stride (the norm over the same charges).
+double sampled_error(const Charges& c, const std::vector<Vec3>& field, int count) {
+  const std::size_t n = c.position.size(), stride = std::max<std::size_t>(1, n / std::size_t(count));
+  std::vector<std::size_t> sample;
+  for (std::size_t i = 0; i < n; i += stride) sample.push_back(i);
+  const std::vector<Vec3> exact = exact_at(c, sample);
+  double num = 0.0, den = 0.0;
+  for (std::size_t k = 0; k < sample.size(); ++k)
+    num += (field[sample[k]] - exact[k]).squaredNorm(), den += exact[k].squaredNorm();
+  return std::sqrt(num / den);
 }
 
 /// The FMM's price of accuracy at the anchors' sizes (issue 14): N = 1e5 and 1e6 uniform charges
