@@ -3,6 +3,7 @@
 // truncation radius. Charges of one sign (net charge ≠ 0, the clogging scene) and mixed signs;
 // the charged-sheet limit E_x → σ/(2ε); invariance under periodic translations.
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -88,27 +89,27 @@ void check_against_images(const std::vector<Vec3>& x, const std::vector<double>&
     }
 }
 
+// n charges uniform in the box X × Ly × Lz, charges uniform in [q_lo, q_hi] (seeded).
+std::pair<std::vector<Vec3>, std::vector<double>> random_in_box(int n, double q_lo, double q_hi, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Vec3> x;
+  std::vector<double> q;
+  for (int i = 0; i < n; ++i) {
+    x.emplace_back(rng.uniform(0, X), rng.uniform(0, Ly), rng.uniform(0, Lz));
+    q.push_back(rng.uniform(q_lo, q_hi));
+  }
+  return {x, q};
+}
+
 }  // namespace
 
 TEST_CASE("periodic yz, open x: charges of one sign against the brute-force image sums") {
-  Rng rng(5);
-  std::vector<Vec3> x;
-  std::vector<double> q;
-  for (int i = 0; i < 20; ++i) {
-    x.emplace_back(rng.uniform(0, X), rng.uniform(0, Ly), rng.uniform(0, Lz));
-    q.push_back(rng.uniform(0.5e-15, 1.5e-15));
-  }
+  const auto [x, q] = random_in_box(20, 0.5e-15, 1.5e-15, 5);
   check_against_images(x, q);
 }
 
 TEST_CASE("periodic yz, open x: mixed signs against the brute-force image sums") {
-  Rng rng(6);
-  std::vector<Vec3> x;
-  std::vector<double> q;
-  for (int i = 0; i < 20; ++i) {
-    x.emplace_back(rng.uniform(0, X), rng.uniform(0, Ly), rng.uniform(0, Lz));
-    q.push_back(rng.uniform(-1e-15, 1e-15));
-  }
+  const auto [x, q] = random_in_box(20, -1e-15, 1e-15, 6);
   check_against_images(x, q);
 }
 
@@ -148,13 +149,7 @@ TEST_CASE("periodic yz, open x: invariant under translations along y and z") {
 // inner Ewald once got a third of it, 3.3e-13, and refused), and it is met: classic slab Ewald at
 // 1e-12 against slab PME at 1e-12, two independent 3D solvers, within 1e-11.
 TEST_CASE("periodic yz, open x: the finest request, 1e-12, is accepted and met") {
-  Rng rng(9);
-  std::vector<Vec3> x;
-  std::vector<double> q;
-  for (int i = 0; i < 30; ++i) {
-    x.emplace_back(rng.uniform(0, X), rng.uniform(0, Ly), rng.uniform(0, Lz));
-    q.push_back(rng.uniform(-1e-15, 1e-15));
-  }
+  const auto [x, q] = random_in_box(30, -1e-15, 1e-15, 9);
   std::vector<Vec3> E_ewald(x.size()), E_pme(x.size());
   SlabEwald({.x_min = 0, .x_max = X, .period_y = Ly, .period_z = Lz, .permittivity = eps, .accuracy = min_accuracy})
       .compute({x, q, {}}, E_ewald, {});
