@@ -16,15 +16,42 @@ constexpr std::size_t kParallelFaces = 32768;
 /// Coordinates of the cell on the low (−) or high (+) side of face F of component d (wrapped on a
 /// periodic axis; the caller never asks across a bounded end).
 Index3 cell_below(const StaggeredGrid& g, int d, Index3 F) {
-  F[d] = (F[d] - 1 + g.cells(d)) % g.cells(d);
+  F[d] = F[d] == 0 ? g.cells(d) - 1 : F[d] - 1;
   return F;
 }
 
 /// The high face of cell c along d, wrapped on a periodic axis.
 Index3 high_face(const StaggeredGrid& g, int d, Index3 c) {
   c[d] += 1;
-  if (g.periodic(d)) c[d] %= g.cells(d);
+  if (c[d] == g.cells(d) && g.periodic(d)) c[d] = 0;
   return c;
+}
+
+/// f(F, face) for every face of component d whose velocity is unknown, in storage order; rows of
+/// faces (fixed j, k) in parallel when the component has at least `min_parallel` faces. The loops
+/// carry the coordinates, so no face index is ever divided back into them.
+template <class Fn>
+void for_each_unknown_face(const StaggeredGrid& g, const VelocityStencil& st, int d, std::size_t min_parallel,
+                           Fn&& fn) {
+  const Index3& n = g.faces(d);
+  const auto rows = static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
+  parallel_for(rows, g.face_count(d) >= min_parallel ? 0 : rows + 1, [&](std::size_t row) {
+    const int j = static_cast<int>(row % static_cast<std::size_t>(n[1]));
+    const int k = static_cast<int>(row / static_cast<std::size_t>(n[1]));
+    std::size_t f = g.face_index(d, 0, j, k);
+    for (int i = 0; i < n[0]; ++i, ++f)
+      if (st.unknown(f) >= 0) fn(Index3{i, j, k}, f);
+  });
+}
+
+/// f(C, cell) for every cell, in storage order.
+template <class Fn>
+void for_each_cell(const StaggeredGrid& g, Fn&& fn) {
+  const Index3& n = g.cells();
+  std::size_t c = 0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i, ++c) fn(Index3{i, j, k}, c);
 }
 
 /// Face couplings of −∇·(β∇ψ): β = 1 on faces whose velocity is unknown, 0 on fixed faces (walls,
@@ -129,6 +156,7 @@ GasSolver::GasSolver(const Domain& domain, GasProperties gas, FlowBoundaries bou
   psi_.assign(nc, 0.0);
   pressure_rhs_.assign(nc, 0.0);
   divergence_.assign(nc, 0.0);
+  residual_.assign(nc, 0.0);
   solid_cell_.assign(nc, 0);
   for (std::size_t c = 0; c < nc; ++c)
     solid_cell_[c] = obstacles_.solid(grid_.cell_center(grid_.cell_coords(c))) ? 1 : 0;
@@ -158,50 +186,50 @@ void GasSolver::set_gas_fraction(std::span<const double> phi_f, std::span<const 
 
 void GasSolver::compute_face_fraction(const CellField& phi, FaceField& phi_face) const {
   if (phi_face.component[0].size() != grid_.face_count(0)) phi_face = FaceField(grid_);
-  for (int d = 0; d < 3; ++d)
-    for (std::size_t f = 0; f < grid_.face_count(d); ++f) {
-      const Index3 F = grid_.face_coords(d, f);
-      const int n = grid_.cells(d);
-      if (!grid_.periodic(d) && F[d] == 0) {
-        phi_face[d][f] = phi[grid_.cell_index(F)];
-      } else if (!grid_.periodic(d) && F[d] == n) {
-        Index3 c = F;
-        c[d] -= 1;
-        phi_face[d][f] = phi[grid_.cell_index(c)];
-      } else {
-        phi_face[d][f] = 0.5 * (phi[grid_.cell_index(F)] + phi[grid_.cell_index(cell_below(grid_, d, F))]);
+  for (int d = 0; d < 3; ++d) {
+    const Index3& fd = grid_.faces(d);
+    const int n = grid_.cells(d);
+    const bool bounded = !grid_.periodic(d);
+    std::size_t f = 0;
+    for (int k = 0; k < fd[2]; ++k)
+      for (int j = 0; j < fd[1]; ++j)
+        for (int i = 0; i < fd[0]; ++i, ++f) {
+          const Index3 F{i, j, k};
+          if (bounded && F[d] == 0) {
+            phi_face[d][f] = phi[grid_.cell_index(F)];
+          } else if (bounded && F[d] == n) {
+            phi_face[d][f] = phi[grid_.cell_index(cell_below(grid_, d, F))];
+          } else {
+            phi_face[d][f] = 0.5 * (phi[grid_.cell_index(F)] + phi[grid_.cell_index(cell_below(grid_, d, F))]);
+          }
+        }
+  }
+}
+
+double GasSolver::neighbor_value(int d, Index3 F, int a, int side, double self) const {
+  // Component d on the face next to F along a (a ≠ d), or its ghost value across a bounded side.
+  const int n = grid_.faces(d)[a];
+  F[a] += side == 0 ? -1 : 1;
+  if (F[a] < 0 || F[a] >= n) {
+    if (grid_.periodic(a)) {
+      F[a] = F[a] < 0 ? n - 1 : 0;
+    } else {
+      const BoundaryFace& bf = boundaries_.at(a, side);  // tangential ghost across a side
+      switch (bf.kind) {
+        case BoundaryKind::outflow: return self;
+        case BoundaryKind::wall: return -self;
+        case BoundaryKind::inlet: return 2.0 * bf.velocity[d] - self;
       }
     }
-}
-
-double GasSolver::face_value(int d, Index3 f, double self) const {
-  for (int a = 0; a < 3; ++a) {
-    const int n = grid_.faces(d)[a];
-    if (f[a] >= 0 && f[a] < n) continue;
-    if (grid_.periodic(a)) {
-      f[a] = (f[a] + n) % n;
-      continue;
-    }
-    const BoundaryFace& bf = boundaries_.at(a, f[a] < 0 ? 0 : 1);  // tangential ghost across a side
-    switch (bf.kind) {
-      case BoundaryKind::outflow: return self;
-      case BoundaryKind::wall: return -self;
-      case BoundaryKind::inlet: return 2.0 * bf.velocity[d] - self;
-    }
   }
-  return velocity_[d][grid_.face_index(d, f)];
+  return velocity_[d][grid_.face_index(d, F)];
 }
 
-double GasSolver::gradient(const CellField& p, int d, std::size_t face) const {
+inline double GasSolver::gradient(const CellField& p, int d, const Index3& F) const {
   // ∂p/∂x_d at a face; beyond an outflow face p = 0 in a ghost cell one spacing from the last centre.
-  const Index3 F = grid_.face_coords(d, face);
   const double h = grid_.spacing();
   if (!grid_.periodic(d) && F[d] == 0) return p[grid_.cell_index(F)] / h;
-  if (!grid_.periodic(d) && F[d] == grid_.cells(d)) {
-    Index3 c = F;
-    c[d] -= 1;
-    return -p[grid_.cell_index(c)] / h;
-  }
+  if (!grid_.periodic(d) && F[d] == grid_.cells(d)) return -p[grid_.cell_index(cell_below(grid_, d, F))] / h;
   return (p[grid_.cell_index(F)] - p[grid_.cell_index(cell_below(grid_, d, F))]) / h;
 }
 
@@ -210,20 +238,17 @@ void GasSolver::explicit_terms(FaceField& out) const {
   // ∇·v per cell, for the μ∇(∇·v) part of ∇·τ (Eq. 2); zero where φ_f is uniform.
   CellField& div = velocity_divergence_;
   div.resize(grid_.cell_count());
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c) {
-    const Index3 C = grid_.cell_coords(c);
+  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
     double s = 0.0;
     for (int d = 0; d < 3; ++d)
       s += velocity_[d][grid_.face_index(d, high_face(grid_, d, C))] - velocity_[d][grid_.face_index(d, C)];
     div[c] = s / h;
-  }
+  });
   for (int d = 0; d < 3; ++d) {
-    const VelocityStencil& st = stencil_[static_cast<std::size_t>(d)];
-    parallel_for(st.unknown_count(), kParallelFaces, [&](std::size_t u) {
-      const std::size_t f = st.face(u);
-      const Index3 F = grid_.face_coords(d, f);
-      double e = -gradient(pressure_, d, f) + settings_.body_force[d] - interphase_[d][f];
-      const bool interior = grid_.periodic(d) || (F[d] > 0 && F[d] < grid_.cells(d));
+    const int n = grid_.cells(d);
+    for_each_unknown_face(grid_, stencil_[static_cast<std::size_t>(d)], d, kParallelFaces, [&](const Index3& F, std::size_t f) {
+      double e = -gradient(pressure_, d, F) + settings_.body_force[d] - interphase_[d][f];
+      const bool interior = grid_.periodic(d) || (F[d] > 0 && F[d] < n);
       if (interior) {
         const Index3 cp = F, cm = cell_below(grid_, d, F);
         e += mu * (div[grid_.cell_index(cp)] - div[grid_.cell_index(cm)]) / h;
@@ -244,10 +269,8 @@ void GasSolver::explicit_terms(FaceField& out) const {
             };
             const double up = 0.5 * (mass_flux(high_face(grid_, a, cm)) + mass_flux(high_face(grid_, a, cp)));
             const double lo = 0.5 * (mass_flux(cm) + mass_flux(cp));
-            Index3 fu = F, fl = F;
-            fu[a] += 1;
-            fl[a] -= 1;
-            adv += (up * 0.5 * (self + face_value(d, fu, self)) - lo * 0.5 * (self + face_value(d, fl, self))) / h;
+            adv += (up * 0.5 * (self + neighbor_value(d, F, a, 1, self)) -
+                    lo * 0.5 * (self + neighbor_value(d, F, a, 0, self))) / h;
           }
           e -= rho * adv;
         }
@@ -284,37 +307,24 @@ GasStepReport GasSolver::step(double dt) {
     for (std::size_t f = 0; f < grid_.face_count(d); ++f)
       if (stencil_[static_cast<std::size_t>(d)].unknown(f) < 0) vstar[d][f] = velocity_[d][f];
   // Continuity residual of v*, and the pressure-correction equation −∇·(β∇ψ) = −ρ/Δt (∇·(φ v*) + δφ/Δt).
-  auto continuity = [&](const FaceField& v, std::size_t c) {
-    const Index3 C = grid_.cell_coords(c);
-    double s = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const std::size_t hi = grid_.face_index(d, high_face(grid_, d, C)), lo = grid_.face_index(d, C);
-      s += phi_face_[d][hi] * v[d][hi] - phi_face_[d][lo] * v[d][lo];
-    }
-    return s / h + (gas_fraction_[c] - gas_fraction_old_[c]) / dt;
-  };
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c) {
-    divergence_[c] = pressure_solver_.active(c) ? continuity(vstar, c) : 0.0;
-    pressure_rhs_[c] = -rho / dt * divergence_[c];
-  }
+  continuity_residual(vstar, dt, divergence_);
+  for (std::size_t c = 0; c < grid_.cell_count(); ++c) pressure_rhs_[c] = -rho / dt * divergence_[c];
   std::fill(psi_.begin(), psi_.end(), 0.0);
   report.pressure = pressure_solver_.solve(pressure_rhs_, psi_);
   // Corrector v = v* − Δt/(ρ φ_f) ∇ψ on the unknown faces; rotational pressure update.
-  for (int d = 0; d < 3; ++d) {
-    const VelocityStencil& st = stencil_[static_cast<std::size_t>(d)];
-    for (std::size_t u = 0; u < st.unknown_count(); ++u) {
-      const std::size_t f = st.face(u);
-      const double v = vstar[d][f] - dt / (rho * phi_face_[d][f]) * gradient(psi_, d, f);
-      change = std::max(change, std::abs(v - velocity_[d][f]));
-      vmax = std::max(vmax, std::abs(v));
-      velocity_[d][f] = v;
-    }
-  }
+  for (int d = 0; d < 3; ++d)
+    for_each_unknown_face(grid_, stencil_[static_cast<std::size_t>(d)], d, std::numeric_limits<std::size_t>::max(),
+                          [&](const Index3& F, std::size_t f) {
+                            const double v = vstar[d][f] - dt / (rho * phi_face_[d][f]) * gradient(psi_, d, F);
+                            change = std::max(change, std::abs(v - velocity_[d][f]));
+                            vmax = std::max(vmax, std::abs(v));
+                            velocity_[d][f] = v;
+                          });
   for (std::size_t c = 0; c < grid_.cell_count(); ++c)
     if (pressure_solver_.active(c)) pressure_[c] += psi_[c] - mu * divergence_[c] / gas_fraction_[c];
+  continuity_residual(velocity_, dt, residual_);
   double residual = 0.0;
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
-    if (pressure_solver_.active(c)) residual = std::max(residual, std::abs(continuity(velocity_, c)));
+  for (double r : residual_) residual = std::max(residual, std::abs(r));
   report.continuity_residual = vmax > 0 ? residual * h / vmax : residual * h;
   report.velocity_change = vmax > 0 ? change / vmax : change;
   gas_fraction_old_ = gas_fraction_;
@@ -323,6 +333,23 @@ GasStepReport GasSolver::step(double dt) {
     if (!std::isfinite(pressure_[c]))
       throw Error(fmt::format("GasSolver::step: non-finite pressure in cell {} at t-step dt = {:g} s", c, dt));
   return report;
+}
+
+void GasSolver::continuity_residual(const FaceField& v, double dt, CellField& out) const {
+  // ∇·(φ_f v) + (φ_f − φ_f,old)/Δt per cell (Eq. 1), zero on the cells the pressure solve leaves out.
+  const double h = grid_.spacing();
+  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+    if (!pressure_solver_.active(c)) {
+      out[c] = 0.0;
+      return;
+    }
+    double s = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t hi = grid_.face_index(d, high_face(grid_, d, C)), lo = grid_.face_index(d, C);
+      s += phi_face_[d][hi] * v[d][hi] - phi_face_[d][lo] * v[d][lo];
+    }
+    out[c] = s / h + (gas_fraction_[c] - gas_fraction_old_[c]) / dt;
+  });
 }
 
 SteadyReport GasSolver::solve_steady(double tolerance, int max_steps, double dt) {
@@ -368,14 +395,13 @@ double GasSolver::stable_time_step() const {
 double GasSolver::pressure_drop(int axis) const {
   auto plane_mean = [&](int layer, int next) {
     double s = 0.0, n = 0.0;
-    for (std::size_t c = 0; c < grid_.cell_count(); ++c) {
-      const Index3 C = grid_.cell_coords(c);
-      if (C[axis] != layer || solid_cell_[c]) continue;
+    for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+      if (C[axis] != layer || solid_cell_[c]) return;
       Index3 D = C;
       D[axis] = next;
       s += 1.5 * pressure_[c] - 0.5 * pressure_[grid_.cell_index(D)];  // extrapolated to the face
       n += 1.0;
-    }
+    });
     return n > 0 ? s / n : 0.0;
   };
   const int n = grid_.cells(axis);
@@ -397,11 +423,10 @@ double GasSolver::flow_rate(int axis, int plane) const {
 
 void GasSolver::cell_velocity(std::vector<Vec3>& out) const {
   out.resize(grid_.cell_count());
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c) {
-    const Index3 C = grid_.cell_coords(c);
+  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
     for (int d = 0; d < 3; ++d)
       out[c][d] = 0.5 * (velocity_[d][grid_.face_index(d, C)] + velocity_[d][grid_.face_index(d, high_face(grid_, d, C))]);
-  }
+  });
 }
 
 void GasSolver::cell_vorticity(std::vector<Vec3>& out) const {
@@ -423,11 +448,10 @@ void GasSolver::cell_vorticity(std::vector<Vec3>& out) const {
     }
     return (v[grid_.cell_index(p)][b] - v[grid_.cell_index(m)][b]) / span;
   };
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c) {
-    const Index3 C = grid_.cell_coords(c);
+  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
     out[c] = Vec3(derivative(C, 1, 2) - derivative(C, 2, 1), derivative(C, 2, 0) - derivative(C, 0, 2),
                   derivative(C, 0, 1) - derivative(C, 1, 0));
-  }
+  });
 }
 
 }  // namespace clog::fluid

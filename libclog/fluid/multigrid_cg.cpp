@@ -74,6 +74,8 @@ double dot(std::span<const double> a, std::span<const double> b) {
 MultigridCG::MultigridCG(CellOperator finest, Settings settings) : settings_(settings) {
   require_positive("MultigridCG", "tolerance", settings.tolerance);
   require_in_range("MultigridCG", "coarse_correction", settings.coarse_correction, 0.5, 2.0);
+  if (settings.smoothing_sweeps < 1)
+    throw_out_of_range("MultigridCG", "smoothing_sweeps", settings.smoothing_sweeps, ">= 1");
   if (settings.max_iterations < 1)
     throw_out_of_range("MultigridCG", "max_iterations", settings.max_iterations, ">= 1");
   const std::size_t n0 = volume(finest.cells);
@@ -219,6 +221,35 @@ void MultigridCG::apply(const Level& level, const double* x, double* y) {
     const double* xjp = jp >= 0 ? x + linear(op.cells, 0, jp, k) : nullptr;
     const double* xkm = km >= 0 ? x + linear(op.cells, 0, j, km) : nullptr;
     const double* xkp = kp >= 0 ? x + linear(op.cells, 0, j, kp) : nullptr;
+    if (xjm && xjp && xkm && xkp && nx > 2) {
+      // Every y and z neighbour row exists (the usual case; always on axes periodic in y and z):
+      // one pass over the row, in the same order of operations as the general path below.
+      for (int i = 1; i < nx - 1; ++i) {
+        double v = diag[i] * xc[i];
+        v -= kx[i] * xc[i - 1] + kx[i + 1] * xc[i + 1];
+        v -= ky_lo[i] * xjm[i];
+        v -= ky_hi[i] * xjp[i];
+        v -= kz_lo[i] * xkm[i];
+        v -= kz_hi[i] * xkp[i];
+        yc[i] = diag[i] == 0.0 ? xc[i] : v;  // inactive node: identity row
+      }
+      for (int i : {0, nx - 1}) {
+        double v = diag[i] * xc[i];
+        if (i == 0) {
+          v -= kx[1] * xc[1];
+          if (op.periodic[0]) v -= kx[0] * xc[nx - 1];
+        } else {
+          v -= kx[nx - 1] * xc[nx - 2];
+          if (op.periodic[0]) v -= kx[0] * xc[0];
+        }
+        v -= ky_lo[i] * xjm[i];
+        v -= ky_hi[i] * xjp[i];
+        v -= kz_lo[i] * xkm[i];
+        v -= kz_hi[i] * xkp[i];
+        yc[i] = diag[i] == 0.0 ? xc[i] : v;
+      }
+      return;
+    }
     for (int i = 0; i < nx; ++i) yc[i] = diag[i] * xc[i];
     // x neighbours: interior nodes, then the two ends (wrapped on a periodic axis).
     for (int i = 1; i < nx - 1; ++i) yc[i] -= kx[i] * xc[i - 1] + kx[i + 1] * xc[i + 1];
@@ -315,8 +346,12 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
     coarse_solve(level, x, b);
     return;
   }
-  std::fill(x, x + n, 0.0);
-  smooth(level, x, b, settings_.smoothing_sweeps);
+  // Pre-smoothing from x = 0: the first Jacobi sweep is x = ω D⁻¹ b, with no operator to apply.
+  parallel_for(n, kParallelCells, [&](std::size_t u) {
+    const double d = level.diag[u] > 0.0 ? level.diag[u] : 1.0;
+    x[u] = kJacobiDamping * b[u] / d;
+  });
+  smooth(level, x, b, settings_.smoothing_sweeps - 1);
   // Residual, restricted by summation over the children (Pᵀ).
   double* r = level.r.data();
   apply(level, x, r);
@@ -327,17 +362,20 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
   const std::array<int, 3> shift{level.coarsened[0] ? 1 : 0, level.coarsened[1] ? 1 : 0, level.coarsened[2] ? 1 : 0};
   std::fill(coarse.b.begin(), coarse.b.end(), 0.0);
   for (int k = 0; k < nf[2]; ++k)
-    for (int j = 0; j < nf[1]; ++j)
-      for (int i = 0; i < nf[0]; ++i)
-        coarse.b[linear(nc, i >> shift[0], j >> shift[1], k >> shift[2])] += r[linear(nf, i, j, k)];
+    for (int j = 0; j < nf[1]; ++j) {
+      const double* fine_row = r + linear(nf, 0, j, k);
+      double* coarse_row = coarse.b.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
+      for (int i = 0; i < nf[0]; ++i) coarse_row[i >> shift[0]] += fine_row[i];
+    }
   v_cycle(l + 1, coarse.x.data(), coarse.b.data());
   const double correction = settings_.coarse_correction;
   for (int k = 0; k < nf[2]; ++k)
-    for (int j = 0; j < nf[1]; ++j)
-      for (int i = 0; i < nf[0]; ++i) {
-        const std::size_t c = linear(nf, i, j, k);
-        if (level.diag[c] > 0.0) x[c] += correction * coarse.x[linear(nc, i >> shift[0], j >> shift[1], k >> shift[2])];
-      }
+    for (int j = 0; j < nf[1]; ++j) {
+      const std::size_t row = linear(nf, 0, j, k);
+      const double* coarse_row = coarse.x.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
+      for (int i = 0; i < nf[0]; ++i)
+        if (level.diag[row + i] > 0.0) x[row + i] += correction * coarse_row[i >> shift[0]];
+    }
   // Post-smoothing with the same symmetric smoother keeps the cycle symmetric.
   smooth(level, x, b, settings_.smoothing_sweeps);
 }

@@ -98,3 +98,69 @@ TEST_CASE("MGPCG solves the cell operator to its tolerance", "[fluid][pressure]"
     CHECK((got - ref).norm() <= 1e-7 * ref.norm());
   }
 }
+
+TEST_CASE("MGPCG's operator is the 7-point operator of its definition", "[fluid][pressure]") {
+  // (A x)_c = e_c x_c + Σ_faces K_f (x_c − x_nb), built here face by face from CellOperator's own
+  // definition, against MultigridCG::apply on a random vector: row by row, for bounded and periodic
+  // axes in every direction (the apply's fast path needs both y and z neighbour rows, its general
+  // path the rest), with an inactive block (identity rows). Tolerance: round-off of 7 terms.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coupling(0.5, 2.0), value(-1.0, 1.0);
+  for (int variant = 0; variant < 4; ++variant) {
+    const Index3 cells{7, 5, 4};
+    CellOperator op;
+    op.cells = cells;
+    op.periodic = {variant == 2, variant != 3, variant >= 1};
+    std::array<Index3, 3> fe;
+    for (int a = 0; a < 3; ++a) {
+      fe[a] = cells;
+      if (!op.periodic[a]) fe[a][a] += 1;
+      op.face_coupling[a].resize(volume(fe[a]));
+      for (double& k : op.face_coupling[a]) k = coupling(rng);
+    }
+    op.extra_diagonal.resize(volume(cells));
+    for (double& e : op.extra_diagonal) e = 0.5 * coupling(rng);
+    const Index3 solid{3, 2, 1};  // one inactive node: every face around it closed, no extra diagonal
+    auto cell = [&](int i, int j, int k) { return static_cast<std::size_t>(i + cells[0] * (j + cells[1] * k)); };
+    auto face = [&](int a, Index3 f) { return static_cast<std::size_t>(f[0] + fe[a][0] * (f[1] + fe[a][1] * f[2])); };
+    op.extra_diagonal[cell(solid[0], solid[1], solid[2])] = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      Index3 hi = solid;
+      hi[a] += 1;
+      op.face_coupling[a][face(a, solid)] = 0.0;
+      op.face_coupling[a][face(a, hi)] = 0.0;
+    }
+    MultigridCG solver(op, {});
+    const std::size_t n = volume(cells);
+    std::vector<double> x(n), y(n);
+    for (double& v : x) v = value(rng);
+    solver.apply(x, y);
+    for (int k = 0; k < cells[2]; ++k)
+      for (int j = 0; j < cells[1]; ++j)
+        for (int i = 0; i < cells[0]; ++i) {
+          const Index3 c{i, j, k};
+          const std::size_t ci = cell(i, j, k);
+          double expected = op.extra_diagonal[ci] * x[ci];
+          bool coupled = op.extra_diagonal[ci] > 0.0;
+          for (int a = 0; a < 3; ++a)
+            for (int side = 0; side < 2; ++side) {
+              Index3 nb = c, f = c;
+              nb[a] += side == 0 ? -1 : 1;
+              if (side == 1) f[a] += 1;
+              if (nb[a] < 0 || nb[a] >= cells[a]) {
+                if (!op.periodic[a]) continue;  // the end of a bounded axis couples nothing
+                nb[a] = (nb[a] + cells[a]) % cells[a];
+                f[a] %= cells[a];
+              }
+              const double kf = op.face_coupling[a][face(a, f)];
+              expected += kf * (x[ci] - x[cell(nb[0], nb[1], nb[2])]);
+              coupled = coupled || kf > 0.0;
+            }
+          if (!coupled) expected = x[ci];  // inactive: identity row
+          INFO("variant " << variant << " node " << i << "," << j << "," << k);
+          CHECK(y[ci] == Approx(expected).epsilon(1e-13).margin(1e-13));
+        }
+  }
+  CHECK_THROWS_WITH(MultigridCG(CellOperator{}, {.smoothing_sweeps = 0}),
+                    Catch::Contains("smoothing_sweeps") && Catch::Contains(">= 1"));
+}

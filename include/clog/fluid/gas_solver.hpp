@@ -123,8 +123,9 @@ class GasSolver {
  private:
   void compute_face_fraction(const CellField& phi, FaceField& phi_face) const;
   void explicit_terms(FaceField& out) const;
-  double face_value(int d, Index3 f, double self) const;
-  double gradient(const CellField& p, int d, std::size_t face) const;  // of a cell field at a face
+  double neighbor_value(int d, Index3 F, int a, int side, double self) const;
+  double gradient(const CellField& p, int d, const Index3& F) const;  // of a cell field at face F
+  void continuity_residual(const FaceField& v, double dt, CellField& out) const;
 
   StaggeredGrid grid_;
   GasProperties gas_;
@@ -134,7 +135,7 @@ class GasSolver {
   std::array<VelocityStencil, 3> stencil_;
   MultigridCG pressure_solver_;
   FaceField velocity_, interphase_, interphase_coefficient_, explicit_, phi_face_old_, phi_face_;
-  CellField pressure_, gas_fraction_, gas_fraction_old_, psi_, pressure_rhs_, divergence_;
+  CellField pressure_, gas_fraction_, gas_fraction_old_, psi_, pressure_rhs_, divergence_, residual_;
   mutable CellField velocity_divergence_;  // ∇·v of explicit_terms(), scratch
   mutable std::vector<Vec3> cell_velocity_scratch_;  // of cell_vorticity()
   std::vector<std::uint8_t> solid_cell_;
