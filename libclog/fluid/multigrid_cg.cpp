@@ -28,33 +28,21 @@ std::size_t linear(const Index3& n, int i, int j, int k) {
          static_cast<std::size_t>(n[0]) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(k));
 }
 
-/// The two faces of cell c along axis a, their couplings and the neighbours across them (or none).
-struct AxisNeighbors {
-  double k_low, k_high;    // couplings of the low and high faces
-  long nb_low, nb_high;    // neighbour cells, −1 on a bounded side
-};
-
-AxisNeighbors axis_neighbors(const CellOperator& op, const Index3& fe, int a, Index3 c) {
-  const int n = op.cells[a];
-  const int i = c[a];
-  AxisNeighbors s{};
-  s.k_low = op.face_coupling[a][linear(fe, c[0], c[1], c[2])];
-  Index3 hi = c;
-  hi[a] = op.periodic[a] ? (i + 1) % n : i + 1;
-  s.k_high = op.face_coupling[a][linear(fe, hi[0], hi[1], hi[2])];
-  Index3 lo = c;
-  if (i > 0 || op.periodic[a]) {
-    lo[a] = (i - 1 + n) % n;
-    s.nb_low = static_cast<long>(linear(op.cells, lo[0], lo[1], lo[2]));
-  } else {
-    s.nb_low = -1;
+/// y = A x on the interior nodes 1 … nx−2 of a row whose four y and z neighbour rows exist; an
+/// inactive node (diag 0) keeps y = x. The pointers never alias (restrict), so it vectorises.
+void interior_row(int nx, const double* __restrict diag, const double* __restrict xc, const double* __restrict kx,
+                  const double* __restrict ky_lo, const double* __restrict ky_hi, const double* __restrict kz_lo,
+                  const double* __restrict kz_hi, const double* __restrict xjm, const double* __restrict xjp,
+                  const double* __restrict xkm, const double* __restrict xkp, double* __restrict yc) {
+  for (int i = 1; i < nx - 1; ++i) {
+    double v = diag[i] * xc[i];
+    v -= kx[i] * xc[i - 1] + kx[i + 1] * xc[i + 1];
+    v -= ky_lo[i] * xjm[i];
+    v -= ky_hi[i] * xjp[i];
+    v -= kz_lo[i] * xkm[i];
+    v -= kz_hi[i] * xkp[i];
+    yc[i] = diag[i] == 0.0 ? xc[i] : v;
   }
-  if (i < n - 1 || op.periodic[a]) {
-    s.nb_high = static_cast<long>(linear(op.cells, hi[0], hi[1], hi[2]));
-  } else {
-    s.nb_high = -1;
-  }
-  return s;
 }
 
 double dot(std::span<const double> a, std::span<const double> b) {
@@ -174,31 +162,45 @@ void MultigridCG::compute_diagonals() {
       const std::array<int, 3> shift{fine.coarsened[0] ? 1 : 0, fine.coarsened[1] ? 1 : 0, fine.coarsened[2] ? 1 : 0};
       const Index3& nf = fine.op.cells;
       for (int k = 0; k < nf[2]; ++k)
-        for (int j = 0; j < nf[1]; ++j)
-          for (int i = 0; i < nf[0]; ++i)
-            op.extra_diagonal[linear(op.cells, i >> shift[0], j >> shift[1], k >> shift[2])] +=
-                fine.op.extra_diagonal[linear(nf, i, j, k)];
-    }
-    level.diag.assign(volume(op.cells), 0.0);
-    const std::array<Index3, 3> fe{face_extent(op, 0), face_extent(op, 1), face_extent(op, 2)};
-    for (int k = 0; k < op.cells[2]; ++k)
-      for (int j = 0; j < op.cells[1]; ++j)
-        for (int i = 0; i < op.cells[0]; ++i) {
-          const std::size_t c = linear(op.cells, i, j, k);
-          double d = op.extra_diagonal[c];
-          for (int a = 0; a < 3; ++a) {
-            const AxisNeighbors s = axis_neighbors(op, fe[a], a, {i, j, k});
-            if (s.nb_low >= 0) d += s.k_low;
-            if (s.nb_high >= 0) d += s.k_high;
-          }
-          level.diag[c] = d;
+        for (int j = 0; j < nf[1]; ++j) {
+          const double* fine_row = fine.op.extra_diagonal.data() + linear(nf, 0, j, k);
+          double* coarse_row = op.extra_diagonal.data() + linear(op.cells, 0, j >> shift[1], k >> shift[2]);
+          for (int i = 0; i < nf[0]; ++i) coarse_row[i >> shift[0]] += fine_row[i];
         }
+    }
+    // diag = e_c + Σ K_f over the faces with a neighbour across, added axis by axis, low face first.
+    level.diag.resize(volume(op.cells));
+    const Index3& n = op.cells;
+    const std::array<Index3, 3> fe{face_extent(op, 0), face_extent(op, 1), face_extent(op, 2)};
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j) {
+        const std::size_t row = linear(n, 0, j, k);
+        const double* kx = op.face_coupling[0].data() + linear(fe[0], 0, j, k);
+        const double* ky_lo = op.face_coupling[1].data() + linear(fe[1], 0, j, k);
+        const double* ky_hi = op.face_coupling[1].data() + linear(fe[1], 0, op.periodic[1] ? (j + 1) % n[1] : j + 1, k);
+        const double* kz_lo = op.face_coupling[2].data() + linear(fe[2], 0, j, k);
+        const double* kz_hi = op.face_coupling[2].data() + linear(fe[2], 0, j, op.periodic[2] ? (k + 1) % n[2] : k + 1);
+        const bool y_low = j > 0 || op.periodic[1], y_high = j < n[1] - 1 || op.periodic[1];
+        const bool z_low = k > 0 || op.periodic[2], z_high = k < n[2] - 1 || op.periodic[2];
+        for (int i = 0; i < n[0]; ++i) {
+          double d = op.extra_diagonal[row + static_cast<std::size_t>(i)];
+          if (i > 0 || op.periodic[0]) d += kx[i];
+          if (i < n[0] - 1 || op.periodic[0]) d += kx[op.periodic[0] && i == n[0] - 1 ? 0 : i + 1];
+          if (y_low) d += ky_lo[i];
+          if (y_high) d += ky_hi[i];
+          if (z_low) d += kz_lo[i];
+          if (z_high) d += kz_hi[i];
+          level.diag[row + static_cast<std::size_t>(i)] = d;
+        }
+      }
   }
 }
 
-void MultigridCG::apply(const Level& level, const double* x, double* y) {
+template <class FinishRow>
+void MultigridCG::apply_rows(const Level& level, const double* x, double* y, FinishRow&& finish_row) {
   // Row by row: the y and z neighbours of a row exist or not as a whole, and along x only the two
-  // end nodes need care, so the inner loop is branch-free and vectorises.
+  // end nodes need care, so the inner loop is branch-free and vectorises. finish_row(first, count)
+  // then works on the row of y while it is in cache (a Jacobi update, or nothing).
   const CellOperator& op = level.op;
   const int nx = op.cells[0], ny = op.cells[1], nz = op.cells[2];
   const Index3 fx = face_extent(op, 0), fy = face_extent(op, 1), fz = face_extent(op, 2);
@@ -224,15 +226,7 @@ void MultigridCG::apply(const Level& level, const double* x, double* y) {
     if (xjm && xjp && xkm && xkp && nx > 2) {
       // Every y and z neighbour row exists (the usual case; always on axes periodic in y and z):
       // one pass over the row, in the same order of operations as the general path below.
-      for (int i = 1; i < nx - 1; ++i) {
-        double v = diag[i] * xc[i];
-        v -= kx[i] * xc[i - 1] + kx[i + 1] * xc[i + 1];
-        v -= ky_lo[i] * xjm[i];
-        v -= ky_hi[i] * xjp[i];
-        v -= kz_lo[i] * xkm[i];
-        v -= kz_hi[i] * xkp[i];
-        yc[i] = diag[i] == 0.0 ? xc[i] : v;  // inactive node: identity row
-      }
+      interior_row(nx, diag, xc, kx, ky_lo, ky_hi, kz_lo, kz_hi, xjm, xjp, xkm, xkp, yc);
       for (int i : {0, nx - 1}) {
         double v = diag[i] * xc[i];
         if (i == 0) {
@@ -248,6 +242,7 @@ void MultigridCG::apply(const Level& level, const double* x, double* y) {
         v -= kz_hi[i] * xkp[i];
         yc[i] = diag[i] == 0.0 ? xc[i] : v;
       }
+      finish_row(linear(op.cells, 0, j, k), nx);
       return;
     }
     for (int i = 0; i < nx; ++i) yc[i] = diag[i] * xc[i];
@@ -267,24 +262,45 @@ void MultigridCG::apply(const Level& level, const double* x, double* y) {
     if (xkp) for (int i = 0; i < nx; ++i) yc[i] -= kz_hi[i] * xkp[i];
     for (int i = 0; i < nx; ++i)
       if (diag[i] == 0.0) yc[i] = xc[i];  // inactive node: identity row
+    finish_row(linear(op.cells, 0, j, k), nx);
   });
+}
+
+void MultigridCG::apply(const Level& level, const double* x, double* y) {
+  apply_rows(level, x, y, [](std::size_t, int) {});
 }
 
 void MultigridCG::apply(std::span<const double> x, std::span<double> y) const {
   apply(levels_[0], x.data(), y.data());
 }
 
-void MultigridCG::smooth(Level& level, double* x, const double* b, int sweeps) {
-  // Damped Jacobi: symmetric, so the V-cycle is a symmetric preconditioner for CG.
+void MultigridCG::smooth(Level& level, double* x, const double* b, int sweeps, bool from_zero) {
+  // Damped Jacobi, x ← x + ω D⁻¹ (b − A x): symmetric, so the V-cycle is a symmetric preconditioner
+  // for CG. Each sweep reads one buffer and writes the other (x and the level's r); a sweep from
+  // x = 0 is ω D⁻¹ b and applies no operator. The first buffer is chosen so that the last sweep
+  // lands in x.
   const std::size_t n = volume(level.op.cells);
   double* r = level.r.data();
-  for (int s = 0; s < sweeps; ++s) {
-    apply(level, x, r);
+  const int applied = from_zero ? sweeps - 1 : sweeps;
+  double* current = x;
+  if (from_zero) {
+    current = applied % 2 == 0 ? x : r;
     parallel_for(n, kParallelCells, [&](std::size_t u) {
       const double d = level.diag[u] > 0.0 ? level.diag[u] : 1.0;
-      x[u] += kJacobiDamping * (b[u] - r[u]) / d;
+      current[u] = kJacobiDamping * b[u] / d;
     });
   }
+  for (int s = 0; s < applied; ++s) {
+    double* next = current == x ? r : x;
+    apply_rows(level, current, next, [&](std::size_t first, int count) {
+      for (std::size_t u = first; u < first + static_cast<std::size_t>(count); ++u) {
+        const double d = level.diag[u] > 0.0 ? level.diag[u] : 1.0;
+        next[u] = current[u] + kJacobiDamping * (b[u] - next[u]) / d;
+      }
+    });
+    current = next;
+  }
+  if (current != x) std::copy(current, current + n, x);
 }
 
 void MultigridCG::coarse_solve(Level& level, double* x, const double* b) {
@@ -341,21 +357,16 @@ void MultigridCG::coarse_solve(Level& level, double* x, const double* b) {
 
 void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
   Level& level = levels_[l];
-  const std::size_t n = volume(level.op.cells);
   if (l + 1 == levels_.size()) {
     coarse_solve(level, x, b);
     return;
   }
-  // Pre-smoothing from x = 0: the first Jacobi sweep is x = ω D⁻¹ b, with no operator to apply.
-  parallel_for(n, kParallelCells, [&](std::size_t u) {
-    const double d = level.diag[u] > 0.0 ? level.diag[u] : 1.0;
-    x[u] = kJacobiDamping * b[u] / d;
-  });
-  smooth(level, x, b, settings_.smoothing_sweeps - 1);
+  smooth(level, x, b, settings_.smoothing_sweeps, /*from_zero=*/true);
   // Residual, restricted by summation over the children (Pᵀ).
   double* r = level.r.data();
-  apply(level, x, r);
-  for (std::size_t c = 0; c < n; ++c) r[c] = b[c] - r[c];
+  apply_rows(level, x, r, [&](std::size_t first, int count) {
+    for (std::size_t c = first; c < first + static_cast<std::size_t>(count); ++c) r[c] = b[c] - r[c];
+  });
   Level& coarse = levels_[l + 1];
   const Index3& nf = level.op.cells;
   const Index3& nc = coarse.op.cells;
@@ -377,7 +388,7 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
         if (level.diag[row + i] > 0.0) x[row + i] += correction * coarse_row[i >> shift[0]];
     }
   // Post-smoothing with the same symmetric smoother keeps the cycle symmetric.
-  smooth(level, x, b, settings_.smoothing_sweeps);
+  smooth(level, x, b, settings_.smoothing_sweeps, /*from_zero=*/false);
 }
 
 void MultigridCG::remove_mean(std::span<double> v, const Level& level) const {

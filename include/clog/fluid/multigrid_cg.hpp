@@ -79,7 +79,9 @@ class MultigridCG {
   };
   void compute_diagonals();
   static void apply(const Level& level, const double* x, double* y);
-  void smooth(Level& level, double* x, const double* b, int sweeps);
+  template <class FinishRow>
+  static void apply_rows(const Level& level, const double* x, double* y, FinishRow&& finish_row);
+  void smooth(Level& level, double* x, const double* b, int sweeps, bool from_zero);
   void v_cycle(std::size_t l, double* x, const double* b);
   void coarse_solve(Level& level, double* x, const double* b);
   void remove_mean(std::span<double> v, const Level& level) const;
