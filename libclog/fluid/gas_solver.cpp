@@ -157,6 +157,8 @@ GasSolver::GasSolver(const Domain& domain, GasProperties gas, FlowBoundaries bou
   pressure_rhs_.assign(nc, 0.0);
   divergence_.assign(nc, 0.0);
   residual_.assign(nc, 0.0);
+  centred_flux_.assign(nc, 0.0);
+  mass_flux_ = FaceField(grid_);
   solid_cell_.assign(nc, 0);
   for (std::size_t c = 0; c < nc; ++c)
     solid_cell_[c] = obstacles_.solid(grid_.cell_center(grid_.cell_coords(c))) ? 1 : 0;
@@ -244,8 +246,19 @@ void GasSolver::explicit_terms(FaceField& out) const {
       s += velocity_[d][grid_.face_index(d, high_face(grid_, d, C))] - velocity_[d][grid_.face_index(d, C)];
     div[c] = s / h;
   });
+  // φ_f v_a on every a-face, the mass fluxes that carry the cross terms of the advection.
+  if (settings_.advection)
+    for (int a = 0; a < 3; ++a)
+      for (std::size_t f = 0; f < grid_.face_count(a); ++f) mass_flux_[a][f] = phi_face_old_[a][f] * velocity_[a][f];
   for (int d = 0; d < 3; ++d) {
     const int n = grid_.cells(d);
+    // φ_f v_d² at the cell centres (v_d the mean of the cell's two d-faces): the flux along d.
+    CellField& centred = centred_flux_;
+    if (settings_.advection)
+      for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+        const double v = 0.5 * (velocity_[d][grid_.face_index(d, C)] + velocity_[d][grid_.face_index(d, high_face(grid_, d, C))]);
+        centred[c] = gas_fraction_old_[c] * v * v;
+      });
     for_each_unknown_face(grid_, stencil_[static_cast<std::size_t>(d)], d, kParallelFaces, [&](const Index3& F, std::size_t f) {
       double e = -gradient(pressure_, d, F) + settings_.body_force[d] - interphase_[d][f];
       const bool interior = grid_.periodic(d) || (F[d] > 0 && F[d] < n);
@@ -254,19 +267,11 @@ void GasSolver::explicit_terms(FaceField& out) const {
         e += mu * (div[grid_.cell_index(cp)] - div[grid_.cell_index(cm)]) / h;
         if (settings_.advection) {
           // ∇·(φ_f v v_d), conservative central differences on the staggered control volume.
-          auto centred = [&](const Index3& c) {
-            const double v = 0.5 * (velocity_[d][grid_.face_index(d, c)] +
-                                    velocity_[d][grid_.face_index(d, high_face(grid_, d, c))]);
-            return gas_fraction_old_[grid_.cell_index(c)] * v * v;
-          };
-          double adv = (centred(cp) - centred(cm)) / h;
+          double adv = (centred[grid_.cell_index(cp)] - centred[grid_.cell_index(cm)]) / h;
           const double self = velocity_[d][f];
           for (int a = 0; a < 3; ++a) {
             if (a == d) continue;
-            auto mass_flux = [&](const Index3& c_face) {  // φ_f v_a on an a-face
-              const std::size_t af = grid_.face_index(a, c_face);
-              return phi_face_old_[a][af] * velocity_[a][af];
-            };
+            auto mass_flux = [&](const Index3& c_face) { return mass_flux_[a][grid_.face_index(a, c_face)]; };
             const double up = 0.5 * (mass_flux(high_face(grid_, a, cm)) + mass_flux(high_face(grid_, a, cp)));
             const double lo = 0.5 * (mass_flux(cm) + mass_flux(cp));
             adv += (up * 0.5 * (self + neighbor_value(d, F, a, 1, self)) -
@@ -382,6 +387,26 @@ SteadyReport GasSolver::solve_steady(double tolerance, int max_steps, double dt)
   settings_.velocity_tolerance = time_accurate_tolerance;
   report.steps = std::min(report.steps, max_steps);
   return report;
+}
+
+void GasStepTally::add(const GasStepReport& report) {
+  ++steps;
+  bool converged = report.pressure.converged;
+  for (const SolveReport& m : report.momentum) {
+    momentum_iterations += static_cast<std::size_t>(m.iterations);
+    converged = converged && m.converged;
+  }
+  pressure_iterations += static_cast<std::size_t>(report.pressure.iterations);
+  if (!converged) ++unconverged;
+  max_continuity_residual = std::max(max_continuity_residual, report.continuity_residual);
+}
+
+std::string GasStepTally::describe(double tolerance) const {
+  const double n = std::max<double>(1.0, static_cast<double>(steps));
+  return fmt::format("{} steps, {:.1f} momentum + {:.1f} pressure MGPCG iterations per step to {:g} relative "
+                     "residual ({} steps missed it), continuity residual <= {:.2g} U/h",
+                     steps, static_cast<double>(momentum_iterations) / n, static_cast<double>(pressure_iterations) / n,
+                     tolerance, unconverged, max_continuity_residual);
 }
 
 double GasSolver::stable_time_step() const {

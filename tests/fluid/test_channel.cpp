@@ -50,3 +50,26 @@ TEST_CASE("Poiseuille flow converges to the exact profile at second order", "[fl
   CHECK(std::log2(e16 / e32) == Approx(2.0).margin(0.1));
   CHECK(e32 < 2e-3);
 }
+
+TEST_CASE("GasStepTally sums the steps' solves for a run's summary", "[fluid]") {
+  // Two steps' reports, one of them with a pressure solve that missed its tolerance: the means per
+  // step, the count of such steps and the largest residual are the reports' own numbers.
+  GasStepReport a, b;
+  a.momentum = {SolveReport{9, 1e-7, true}, SolveReport{8, 1e-7, true}, SolveReport{11, 1e-7, true}};
+  a.pressure = {15, 1e-7, true};
+  a.continuity_residual = 2e-9;
+  b.momentum = {SolveReport{10, 1e-7, true}, SolveReport{9, 1e-7, true}, SolveReport{12, 1e-7, true}};
+  b.pressure = {5000, 3e-6, false};
+  b.continuity_residual = 5e-9;
+  GasStepTally tally;
+  tally.add(a);
+  tally.add(b);
+  CHECK(tally.steps == 2);
+  CHECK(tally.momentum_iterations == 59);
+  CHECK(tally.pressure_iterations == 5015);
+  CHECK(tally.unconverged == 1);
+  CHECK(tally.max_continuity_residual == 5e-9);
+  const std::string line = tally.describe(1e-6);
+  CHECK_THAT(line, Catch::Contains("2 steps") && Catch::Contains("29.5 momentum + 2507.5 pressure") &&
+                       Catch::Contains("to 1e-06") && Catch::Contains("(1 steps missed it)"));
+}

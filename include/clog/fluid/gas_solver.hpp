@@ -13,6 +13,7 @@
 /// ⟨I_fp⟩ = −⟨∇P⟩. The drag closures of clog::drag are written for this (friction_factor.hpp).
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "clog/core/domain.hpp"
@@ -44,6 +45,18 @@ struct GasStepReport {
   SolveReport pressure;
   double continuity_residual = 0.0;
   double velocity_change = 0.0;  ///< max |v^{n+1} − v^n| / max |v^{n+1}|
+};
+
+/// Totals over many steps' reports, for a run's summary: the iterations per step of the three
+/// momentum solves and of the pressure solve, the steps that missed their tolerance, and the
+/// largest continuity residual.
+struct GasStepTally {
+  std::size_t steps = 0, momentum_iterations = 0, pressure_iterations = 0, unconverged = 0;
+  double max_continuity_residual = 0.0;
+
+  void add(const GasStepReport& report);
+  /// One line, e.g. "2400 steps, 19.6 momentum + 12.0 pressure MGPCG iterations per step to 1e-06, ...".
+  std::string describe(double tolerance) const;
 };
 
 struct SteadyReport {
@@ -136,7 +149,8 @@ class GasSolver {
   MultigridCG pressure_solver_;
   FaceField velocity_, interphase_, interphase_coefficient_, explicit_, phi_face_old_, phi_face_;
   CellField pressure_, gas_fraction_, gas_fraction_old_, psi_, pressure_rhs_, divergence_, residual_;
-  mutable CellField velocity_divergence_;  // ∇·v of explicit_terms(), scratch
+  mutable CellField velocity_divergence_, centred_flux_;  // explicit_terms() scratch: ∇·v, φ_f v_d²
+  mutable FaceField mass_flux_;                            // and φ_f v_a on the faces
   mutable std::vector<Vec3> cell_velocity_scratch_;  // of cell_vorticity()
   std::vector<std::uint8_t> solid_cell_;
   std::array<std::vector<double>, 3> alpha_, rhs_, unknowns_;
