@@ -90,6 +90,7 @@ struct Parameters {
   std::string stepping = "multi-rate";        // multi-rate (per-particle rates) or single-rate (the reference)
   double particle_step_in_collision = 0.0;    // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
   double fluid_step_tilde = 0.05;             // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit; README)
+  double gas_tolerance = 1e-6;                // --gas-tolerance: relative residual of a gas step's linear solves
   bool adaptive_collision_step = true;        // --collision-step adaptive (from the pairs' speeds) or fixed
   double rest_speed_in_U0 = 1e-3;             // multi-rate: a calm particle is slower than this × U0
   double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
@@ -131,6 +132,7 @@ Parameters parse(int argc, char** argv, bool& help) {
   int particle_step = 0;
   cli.add("--particle-step", particle_step, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
   cli.add("--fluid-step", p.fluid_step_tilde, "fluid step in r_f / U0 (0: the gas's Courant limit)").range(0.0, 1.0);
+  cli.add("--gas-tolerance", p.gas_tolerance, "relative residual of each linear solve of a gas step").range(1e-12, 1e-3);
   std::string collision_step = "adaptive";
   cli.add("--collision-step", collision_step, "collision step from the pairs' speeds, or fixed").choices({"adaptive", "fixed"});
   cli.add("--rest-speed", p.rest_speed_in_U0, "multi-rate: a calm particle is slower than this, in U0").range(1e-8, 0.1);
@@ -234,11 +236,13 @@ std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
                      "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, adaptive = {}, "
-                     "rest = {} U0 {} F_St",
+                     "rest = {} U0 {} F_St{}",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
                      p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
-                     p.adaptive_collision_step, p.rest_speed_in_U0, p.rest_force_in_stokes);
+                     p.adaptive_collision_step, p.rest_speed_in_U0, p.rest_force_in_stokes,
+                     // Runs from before the option solved to 1e-8 and have no such field: 1e-8 keeps their identity.
+                     p.gas_tolerance == 1e-8 ? std::string() : fmt::format(", gas_tolerance = {}", p.gas_tolerance));
 }
 
 void claim_output_folder(const Parameters& p) {
@@ -288,11 +292,12 @@ int main(int argc, char** argv) try {
   const auto fiber = std::make_shared<const CylinderWall>(axis, Vec3(0, 0, 1), par.rf());
 
   // Step 2: the gas, steady in the clean pore; k0 = μ U0 X / ΔP0. The linear solves of the time
-  // steps stop at 1e-8 relative residual: ΔP then changes by < 1e-6 relative between solves.
+  // steps stop at --gas-tolerance relative residual (benchmarks/README.md: its price in k/k0).
   TimerTable gas_timers;
   const std::size_t t_steady = gas_timers.add("gas: clean pore steady state");
   fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {fiber.get()},
-                       {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = 1e-8, .pressure_tolerance = 1e-8});
+                       {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = par.gas_tolerance,
+                        .pressure_tolerance = par.gas_tolerance});
   // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
   // two cells thick — a tenth of the cost — copied into every z layer, and polished in 3-D.
   fluid::SteadyReport steady;
@@ -462,8 +467,10 @@ int main(int argc, char** argv) try {
   // After every fluid step: the deposit, N*, snapshots, ΔP, the series row, progress, checkpoints,
   // and the early ends of --stop-at-deposit and --stop-when-clogged.
   std::string stopped_early;  // why the run ended before t_end (empty: it did not)
+  fluid::GasStepTally gas_tally;
   auto observe = [&](const coupling::CoupledStepReport& report) {
     last_dt_f = report.fluid_time_step;
+    gas_tally.add(report.gas);
     deposited = deposit.mark(sim.particles(), domain, *sim.neighbors(), sim.walls(), 0.01 * par.U0);
     passed = constriction.update(sim.particles(), domain);
     for (; next_snapshot < par.snapshots.size() && deposited >= std::size_t(par.snapshots[next_snapshot]); ++next_snapshot) {
@@ -551,6 +558,7 @@ int main(int argc, char** argv) try {
                                : fmt::format("not clogged (clogged means: nothing through the gap for {} t~)", par.clog_window_tilde));
   fmt::print("  wrote {} ({} frames), {}, {}, {}\n", particle_frames.collection_path().string(),
              particle_frames.frame_count(), gas_frames.collection_path().string(), series.path().string(), checkpoint);
+  fmt::print("  gas: {}\n", gas_tally.describe(par.gas_tolerance));
   if (multi_rate) {
     const MultiRateStats& m = sim.multi_rate_stats();
     fmt::print("  multi-rate stepping: {:.3g} sub-steps ({:.3g} per particle step that had colliding particles), "

@@ -21,7 +21,7 @@ export OMP_WAIT_POLICY=passive  # two threads on a shared 2-core machine: no spi
 run() {
   local threads=$1 name=$2
   shift 2
-  OMP_NUM_THREADS=$threads "$exe" --grid-spacing 2 --fluid-step 0.05 --frames 1 \
+  OMP_NUM_THREADS=$threads "$exe" --grid-spacing 2 --fluid-step 0.05 --gas-tolerance 1e-8 --frames 1 \
     --output "$out/$name" --quiet "$@" >> "$out/$name.log"
 }
 run 1 one_a --t-end 0.4
@@ -41,10 +41,10 @@ done
 # 3: one against two threads. The OpenMP reductions of the gas's conjugate-gradient dot products
 # add per-thread partial sums, so the iterates round differently and each solve stops at a
 # slightly different point inside its tolerance: the pressure and momentum solves stop at 1e-8
-# relative residual (clogging.cpp), which bounds how far ΔP can move; measured: ≤ 5e-12 relative
-# over this window, 6.5e-12 over t~ = 0-1 and 1.2e-11 over t~ = 0-30 (seed 1). The particles feel
-# the gas through the drag only, so over so short a window their counts are the same (measured:
-# the same up to t~ = 79.5); over long windows the contacts of the cake amplify the difference
+# relative residual (--gas-tolerance 1e-8 here; the scene's default is 1e-6), which bounds how far
+# ΔP can move; measured: ≤ 5e-12 relative over this window, 6.5e-12 over t~ = 0-1 and 1.2e-11
+# over t~ = 0-30 (seed 1). The particles feel the gas through the drag only, so over so short a
+# window their counts are the same (measured: the same up to t~ = 79.5); over long windows the contacts of the cake amplify the difference
 # until only the statistics agree (the clogging instant t~ = 100.7 against 96.7;
 # docs/architecture.md, "Reproducibility").
 if cmp -s "$out/one_a/final.ckpt" "$out/two_a/final.ckpt"; then

@@ -139,6 +139,8 @@ class Campaign:
             os.replace(temporary, checkpoint)
         resumed = checkpoint.exists() and (folder / "run.txt").exists()
         command += ["--restart", str(checkpoint)] if resumed else ["--overwrite"]
+        if resumed and "gas_tolerance" not in (folder / "run.txt").read_text():
+            command += ["--gas-tolerance", "1e-8"]  # begun before the option existed: continue as it began
         self.record(run, "running")
         print(f"[campaign] {'resume' if resumed else 'start '} {run.run_id}", flush=True)
         start = time.monotonic()
