@@ -328,12 +328,35 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     });
   }
 
-  // Particle–wall contacts (serial: few particles touch a wall at once).
+  // Particle–wall contacts (serial: few particles touch a wall at once). A contact is looked at
+  // from 0.5 r away (below); in multi-rate sub-steps only the members within that band plus the
+  // neighbour skin at the particle step's start are (no particle moves a skin within one step:
+  // Simulation keeps the about-to-touch reach below it), found once per particle step.
   if (context.walls.empty()) return;
   const auto id = particles.id();
-  const std::size_t wall_loop = set != nullptr ? set->members.size() : n;
+  std::span<const std::uint32_t> wall_members;
+  if (set != nullptr && context.neighbors != nullptr) {
+    if (context.step != wall_candidates_step_ || set->version != wall_candidates_version_ ||
+        particles.layout_version() != wall_candidates_layout_) {
+      wall_candidates_.clear();
+      const double skin = context.neighbors->skin();
+      for (std::uint32_t i : set->members)
+        for (const auto& wall : context.walls)
+          if (wall->proximity(x[i], context.domain).distance - r[i] <= 0.5 * r[i] + skin) {
+            wall_candidates_.push_back(i);
+            break;
+          }
+      wall_candidates_step_ = context.step;
+      wall_candidates_version_ = set->version;
+      wall_candidates_layout_ = particles.layout_version();
+    }
+    wall_members = wall_candidates_;
+  } else if (set != nullptr) {
+    wall_members = set->members;
+  }
+  const std::size_t wall_loop = set != nullptr ? wall_members.size() : n;
   for (std::size_t s = 0; s < wall_loop; ++s) {
-    const std::size_t i = set != nullptr ? set->members[s] : s;
+    const std::size_t i = set != nullptr ? wall_members[s] : s;
     for (std::size_t wi = 0; wi < context.walls.size(); ++wi) {
       const WallProximity p = context.walls[wi]->proximity(x[i], context.domain);
       const double overlap = r[i] - p.distance;

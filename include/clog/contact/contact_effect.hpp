@@ -99,6 +99,11 @@ class ContactEffect final : public Effect {
   std::vector<MemberPair> member_pairs_;
   std::uint64_t member_version_ = ~std::uint64_t{0}, member_list_build_ = ~std::uint64_t{0},
                 member_layout_ = ~std::uint64_t{0};
+  // Multi-rate sub-steps: the members near enough a wall to touch it within the particle step
+  // (found once per particle step, not at every sub-step), and what they were found for.
+  std::vector<std::uint32_t> wall_candidates_;
+  std::uint64_t wall_candidates_step_ = ~std::uint64_t{0}, wall_candidates_version_ = ~std::uint64_t{0},
+                wall_candidates_layout_ = ~std::uint64_t{0};
 };
 
 }  // namespace clog::contact
