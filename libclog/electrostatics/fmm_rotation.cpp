@@ -135,6 +135,8 @@ struct Tables {
   std::vector<BlockReal> forward_g, forward_g_inv, back_g, back_g_inv;
   double scale[P + 1][P + 1];  // N_nm
   std::vector<double> translation;  // c(n, k, l) at [(l (P+1) + k)(P+1) + n]
+  // M2M and L2L along z: a(n, k, m) = N_nm / (N_km (n − k)!) at [(m (P+1) + n)(P+1) + k], k ≤ n
+  std::vector<double> shift;
   Tables() {
     Eigen::Matrix3d G, Gi;
     G << 1, 0, 0, 0, 0, -1, 0, 1, 0;
@@ -154,6 +156,12 @@ struct Tables {
         for (int n = l; n + k <= P; ++n)
           translation[(std::size_t(l) * (P + 1) + k) * (P + 1) + n] =
               std::exp(std::lgamma(n + k + 1.0) - std::log(scale[n][l]) - std::log(scale[k][l]));
+    shift.assign(std::size_t(P + 1) * (P + 1) * (P + 1), 0.0);
+    for (int m = 0; m <= P; ++m)
+      for (int n = m; n <= P; ++n)
+        for (int k = m; k <= n; ++k)
+          shift[(std::size_t(m) * (P + 1) + n) * (P + 1) + k] =
+              std::exp(std::log(scale[n][m]) - std::log(scale[k][m]) - std::lgamma(n - k + 1.0));
   }
 };
 
@@ -202,23 +210,21 @@ const Tables& tables() {
     }
 }
 
-}  // namespace
+/// X^m ← X^m e^{−imγ}: the inverse of phase().
+[[gnu::always_inline]] inline void phase_inverse(const double* cos_m, const double* sin_m, int p, double* v) {
+  for (int n = 1; n <= p; ++n)
+    for (int m = 1; m <= n; ++m) {
+      double* a = v + (std::size_t(n) * n + 2 * m - 1) * W;
+      const Lanes c = load(cos_m + m * W), s = load(sin_m + m * W), re = load(a), im = load(a + W);
+      store(a, re * c + im * s);
+      store(a + W, im * c - re * s);
+    }
+}
 
-CLOG_SIMD_CLONES
-void m2l_rotated_batch(const double* const* src_re, const double* const* src_im, const double (*d)[3],
-                       const double* ratio, int count, int p, double* acc) {
-  const Tables& t = tables();
-  const std::size_t ne = expansion_size(p);
-  thread_local std::vector<double> buffer;
-  if (buffer.size() < 2 * ne * W + 4 * std::size_t(P + 2) * W) buffer.resize(2 * ne * W + 4 * std::size_t(P + 2) * W);
-  double* u = buffer.data();
-  double* v = u + ne * W;
-  double* cos_a = v + ne * W;  // cos mα, sin mα, cos mβ, sin mβ
-  double* sin_a = cos_a + (P + 2) * W;
-  double* cos_b = sin_a + (P + 2) * W;
-  double* sin_b = cos_b + (P + 2) * W;
-  double inv_r[W];
-  // the frame of each lane: d = r (sin β cos α, sin β sin α, cos β); idle lanes: d = ẑ, M = 0
+/// The frame of each lane's vector d_w = r (sin β cos α, sin β sin α, cos β): cos mα, sin mα,
+/// cos mβ, sin mβ at [m W] for m ≤ p, and 1/r; idle lanes (w ≥ count) get d = ẑ.
+[[gnu::always_inline]] inline void lane_frames(const double (*d)[3], int count, int p, double* cos_a, double* sin_a,
+                                               double* cos_b, double* sin_b, double* inv_r) {
   for (int w = 0; w < W; ++w) {
     const bool on = w < count;
     const double x = on ? d[w][0] : 0.0, y = on ? d[w][1] : 0.0, z = on ? d[w][2] : 1.0;
@@ -235,6 +241,37 @@ void m2l_rotated_batch(const double* const* src_re, const double* const* src_im,
     store(cos_b + i, load(cos_b + j) * load(cos_b + W) - load(sin_b + j) * load(sin_b + W));
     store(sin_b + i, load(sin_b + j) * load(cos_b + W) + load(cos_b + j) * load(sin_b + W));
   }
+}
+
+/// Scratch of one call: two lane vectors of (p + 1)² coefficients and the four angle tables.
+struct Scratch {
+  double *u, *v, *cos_a, *sin_a, *cos_b, *sin_b;
+};
+Scratch scratch(int p) {
+  thread_local std::vector<double> buffer;
+  const std::size_t ne = expansion_size(p);
+  if (buffer.size() < 2 * ne * W + 4 * std::size_t(P + 2) * W) buffer.resize(2 * ne * W + 4 * std::size_t(P + 2) * W);
+  Scratch s;
+  s.u = buffer.data();
+  s.v = s.u + ne * W;
+  s.cos_a = s.v + ne * W;
+  s.sin_a = s.cos_a + (P + 2) * W;
+  s.cos_b = s.sin_a + (P + 2) * W;
+  s.sin_b = s.cos_b + (P + 2) * W;
+  return s;
+}
+
+}  // namespace
+
+CLOG_SIMD_CLONES
+void m2l_rotated_batch(const double* const* src_re, const double* const* src_im, const double (*d)[3],
+                       const double* ratio, int count, int p, double* acc) {
+  const Tables& t = tables();
+  const std::size_t ne = expansion_size(p);
+  const Scratch sc = scratch(p);
+  double *u = sc.u, *v = sc.v, *cos_a = sc.cos_a, *sin_a = sc.sin_a, *cos_b = sc.cos_b, *sin_b = sc.sin_b;
+  double inv_r[W];
+  lane_frames(d, count, p, cos_a, sin_a, cos_b, sin_b, inv_r);  // idle lanes: d = ẑ, M = 0
   // M̃ = N ratio^n M as real vectors (degree n at n²: Re X^0, Re X^1, Im X^1, …), in the target's unit
   for (int w = 0; w < count; ++w) {
     const double* re = src_re[w];
@@ -307,6 +344,130 @@ void m2l_rotated_finish(const double* acc, int p, double* l_re, double* l_im) {
       const int m = (c + 1) / 2;  // L = N L̃
       if (c == 0 || (c & 1)) l_re[at(n, m)] += t.scale[n][m] * sum;
       else l_im[at(n, m)] += t.scale[n][m] * sum;
+    }
+  }
+}
+
+CLOG_SIMD_CLONES
+void m2m_rotated(const double* const* child_re, const double* const* child_im, const double (*shift)[3],
+                 double ratio, int count, int p, double* parent_re, double* parent_im) {
+  const Tables& t = tables();
+  const Scratch sc = scratch(p);
+  double *u = sc.u, *v = sc.v;
+  double inv_r[W];
+  lane_frames(shift, count, p, sc.cos_a, sc.sin_a, sc.cos_b, sc.sin_b, inv_r);
+  // M̃ = N ratio^k M of each child (lane), in the parent's unit, as real vectors
+  for (int w = 0; w < W; ++w) {
+    double f = 1.0;
+    for (int k = 0; k <= p; f *= ratio, ++k) {
+      double* out = u + std::size_t(k) * k * W + w;
+      const bool on = w < count;
+      out[0] = on ? f * t.scale[k][0] * child_re[w][at(k, 0)] : 0.0;
+      for (int m = 1; m <= k; ++m) {
+        out[(2 * m - 1) * W] = on ? f * t.scale[k][m] * child_re[w][at(k, m)] : 0.0;
+        out[2 * m * W] = on ? f * t.scale[k][m] * child_im[w][at(k, m)] : 0.0;
+      }
+    }
+  }
+  // into the frame of the shift (multipoles: M̃' = conj T(G⁻¹) D(β) conj T(G) D(α) M̃)
+  phase(sc.cos_a, sc.sin_a, p, u);
+  apply(t.forward_g, p, u, v);
+  phase(sc.cos_b, sc.sin_b, p, v);
+  apply(t.forward_g_inv, p, v, u);
+  // along z, R_j^l(s ẑ) = δ_l0 s^j / j!: M̃''_n^m = Σ_{k=m}^{n} a(n, k, m) s^{n−k} M̃'_k^m
+  double sp[(P + 1) * W];  // s^j
+  for (int w = 0; w < W; ++w) sp[w] = 1.0;
+  for (int j = 1; j <= p; ++j)
+    for (int w = 0; w < W; ++w) sp[j * W + w] = sp[(j - 1) * W + w] / inv_r[w];
+  for (int m = 0; m <= p; ++m)
+    for (int n = m; n <= p; ++n) {
+      const double* a = &t.shift[(std::size_t(m) * (P + 1) + n) * (P + 1)];
+      const std::size_t column = m == 0 ? 0 : 2 * m - 1;
+      Lanes sr = {}, si = {};
+      for (int k = m; k <= n; ++k) {
+        const Lanes f = a[k] * load(sp + (n - k) * W);
+        const double* x = u + (std::size_t(k) * k + column) * W;
+        sr += f * load(x);
+        if (m > 0) si += f * load(x + W);
+      }
+      double* y = v + (std::size_t(n) * n + column) * W;
+      store(y, sr);
+      if (m > 0) store(y + W, si);
+    }
+  // back: the inverse map, D(−α) conj T(G⁻¹) D(−β) conj T(G)
+  apply(t.forward_g, p, v, u);
+  phase_inverse(sc.cos_b, sc.sin_b, p, u);
+  apply(t.forward_g_inv, p, u, v);
+  phase_inverse(sc.cos_a, sc.sin_a, p, v);
+  for (int n = 0; n <= p; ++n) {  // M = M̃ / N, the lanes summed
+    const double* x = v + std::size_t(n) * n * W;
+    for (int c = 0; c < 2 * n + 1; ++c) {
+      double sum = 0.0;
+      for (int w = 0; w < W; ++w) sum += x[c * W + w];
+      const int m = (c + 1) / 2;
+      if (c == 0 || (c & 1)) parent_re[at(n, m)] += sum / t.scale[n][m];
+      else parent_im[at(n, m)] += sum / t.scale[n][m];
+    }
+  }
+}
+
+CLOG_SIMD_CLONES
+void l2l_rotated(const double* parent_re, const double* parent_im, const double (*shift)[3], double ratio,
+                 int count, int p, double* const* child_re, double* const* child_im) {
+  const Tables& t = tables();
+  const Scratch sc = scratch(p);
+  double *u = sc.u, *v = sc.v;
+  double inv_r[W];
+  lane_frames(shift, count, p, sc.cos_a, sc.sin_a, sc.cos_b, sc.sin_b, inv_r);
+  // L̃ = L / N of the parent, the same in every lane
+  for (int k = 0; k <= p; ++k) {
+    double* out = u + std::size_t(k) * k * W;
+    const double r0 = parent_re[at(k, 0)] / t.scale[k][0];
+    for (int w = 0; w < W; ++w) out[w] = r0;
+    for (int m = 1; m <= k; ++m) {
+      const double re = parent_re[at(k, m)] / t.scale[k][m], im = parent_im[at(k, m)] / t.scale[k][m];
+      for (int w = 0; w < W; ++w) out[(2 * m - 1) * W + w] = re, out[2 * m * W + w] = im;
+    }
+  }
+  // into the frame of the shift (locals: the conjugate map, T(G⁻¹) D(−β) T(G) D(−α))
+  phase_inverse(sc.cos_a, sc.sin_a, p, u);
+  apply(t.back_g, p, u, v);
+  phase_inverse(sc.cos_b, sc.sin_b, p, v);
+  apply(t.back_g_inv, p, v, u);
+  // along z: L̃''_j^m = Σ_{k=j}^{p} a(k, j, m) s^{k−j} L̃'_k^m
+  double sp[(P + 1) * W];
+  for (int w = 0; w < W; ++w) sp[w] = 1.0;
+  for (int j = 1; j <= p; ++j)
+    for (int w = 0; w < W; ++w) sp[j * W + w] = sp[(j - 1) * W + w] / inv_r[w];
+  for (int m = 0; m <= p; ++m)
+    for (int j = m; j <= p; ++j) {
+      const std::size_t column = m == 0 ? 0 : 2 * m - 1;
+      Lanes sr = {}, si = {};
+      for (int k = j; k <= p; ++k) {
+        const Lanes f = t.shift[(std::size_t(m) * (P + 1) + k) * (P + 1) + j] * load(sp + (k - j) * W);
+        const double* x = u + (std::size_t(k) * k + column) * W;
+        sr += f * load(x);
+        if (m > 0) si += f * load(x + W);
+      }
+      double* y = v + (std::size_t(j) * j + column) * W;
+      store(y, sr);
+      if (m > 0) store(y + W, si);
+    }
+  // back: D(α) T(G⁻¹) D(β) T(G)
+  apply(t.back_g, p, v, u);
+  phase(sc.cos_b, sc.sin_b, p, u);
+  apply(t.back_g_inv, p, u, v);
+  phase(sc.cos_a, sc.sin_a, p, v);
+  // L = N L̃, in each child's unit (ratio^{j+1}), added to the children
+  for (int w = 0; w < count; ++w) {
+    double f = ratio;
+    for (int j = 0; j <= p; f *= ratio, ++j) {
+      const double* x = v + std::size_t(j) * j * W + w;
+      child_re[w][at(j, 0)] += f * t.scale[j][0] * x[0];
+      for (int m = 1; m <= j; ++m) {
+        child_re[w][at(j, m)] += f * t.scale[j][m] * x[(2 * m - 1) * W];
+        child_im[w][at(j, m)] += f * t.scale[j][m] * x[2 * m * W];
+      }
     }
   }
 }

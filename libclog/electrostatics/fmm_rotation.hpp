@@ -23,4 +23,17 @@ void m2l_rotated_batch(const double* const* sources_re, const double* const* sou
 /// L_k^l += the lanes of acc summed, converted back from the real Racah form (orders ≤ p).
 void m2l_rotated_finish(const double* acc, int p, double* l_re, double* l_im);
 
+
+/// The same operation as m2m (fmm_expansions.hpp) by rotation: each child's multipole is rotated
+/// so that its shift lies on +z, translated there (R_j^l(s ẑ) = δ_l0 s^j/j!, diagonal in m), and
+/// rotated back: O(p³) per child instead of O(p⁴). Up to eight children (one per lane), m ≥ 0 read
+/// and written.
+void m2m_rotated(const double* const* child_re, const double* const* child_im, const double (*shift)[3],
+                 double ratio, int count, int p, double* parent_re, double* parent_im);
+/// The same operation as l2l (fmm_expansions.hpp) by rotation, O(p³) per child; m ≥ 0 read and
+/// written.
+void l2l_rotated(const double* parent_re, const double* parent_im, const double (*shift)[3], double ratio,
+                 int count, int p, double* const* child_re, double* const* child_im);
+
 }  // namespace clog::electrostatics::detail
+

@@ -111,3 +111,75 @@ TEST_CASE("M2L by rotation equals the direct contraction and converges to the ex
     }
   }
 }
+
+namespace {
+
+/// Relative difference of two expansions' m ≥ 0 coefficients in Racah normalisation (the size of
+/// each term's contribution to φ; see the M2L test above).
+double racah_difference(int p, const std::vector<double>& a_re, const std::vector<double>& a_im,
+                        const std::vector<double>& b_re, const std::vector<double>& b_im) {
+  double diff = 0.0, norm = 0.0;
+  for (int n = 0; n <= p; ++n)
+    for (int m = 0; m <= n; ++m) {
+      const std::size_t i = std::size_t(n * n + n + m);
+      const double racah = std::exp(-0.5 * (std::lgamma(n + m + 1.0) + std::lgamma(n - m + 1.0)));
+      const double dr = racah * (a_re[i] - b_re[i]), di = racah * (a_im[i] - b_im[i]);
+      diff += dr * dr + di * di;
+      norm += racah * racah * (a_re[i] * a_re[i] + a_im[i] * a_im[i]);
+    }
+  return std::sqrt(diff / norm);
+}
+
+}  // namespace
+
+TEST_CASE("M2M and L2L by rotation equal the direct contractions") {
+  // Eight children of a parent cell (the octree's shifts (±1/2, ±1/2, ±1/2), ratio 1/2) and, for
+  // the degenerate frames, shifts along ±z and a general one: the rotated operators against
+  // m2m/l2l of fmm_expansions.cpp, an independent O(p⁴) contraction of the addition theorem.
+  // Two evaluations of one linear map in double precision: round-off (measured ≤ 1e-14).
+  Rng rng(11);
+  double shift[8][3];
+  for (int w = 0; w < 8; ++w)
+    for (int a = 0; a < 3; ++a) shift[w][a] = ((w >> a) & 1) ? 0.5 : -0.5;
+  double axial[3][3] = {{0, 0, 0.5}, {0, 0, -0.5}, {0.3, -0.2, 0.4}};
+  for (const int p : {3, 8, 15, 24, 40}) {
+    INFO("order " << p);
+    const std::size_t ne = expansion_size(p);
+    auto random_expansion = [&](std::vector<double>& re, std::vector<double>& im) {
+      re.assign(ne, 0.0), im.assign(ne, 0.0);
+      for (int n = 0; n <= p; ++n)
+        for (int m = 0; m <= n; ++m) {  // in the stored units, O(1) at every degree
+          re[std::size_t(n * n + n + m)] = rng.uniform(-1, 1);
+          im[std::size_t(n * n + n + m)] = m == 0 ? 0.0 : rng.uniform(-1, 1);
+        }
+      fill_negative(p, re.data(), im.data());
+    };
+    for (const auto* shifts : {&shift[0], &axial[0]}) {
+      const int count = shifts == &shift[0] ? 8 : 3;
+      // M2M: the children's multipoles into the parent's
+      std::vector<std::vector<double>> c_re(8), c_im(8);
+      const double* cr[8];
+      const double* ci[8];
+      for (int w = 0; w < count; ++w) random_expansion(c_re[w], c_im[w]), cr[w] = c_re[w].data(), ci[w] = c_im[w].data();
+      std::vector<double> a_re(ne, 0.0), a_im(ne, 0.0), b_re(ne, 0.0), b_im(ne, 0.0);
+      m2m(cr, ci, shifts, 0.5, count, p, a_re.data(), a_im.data());
+      m2m_rotated(cr, ci, shifts, 0.5, count, p, b_re.data(), b_im.data());
+      CHECK(racah_difference(p, a_re, a_im, b_re, b_im) < 1e-12);
+      // L2L: the parent's local expansion into the children's
+      std::vector<double> l_re, l_im;
+      random_expansion(l_re, l_im);
+      std::vector<std::vector<double>> d_re(8, std::vector<double>(ne, 0.0)), d_im = d_re, e_re = d_re, e_im = d_re;
+      double* dr[8];
+      double* di[8];
+      double* er[8];
+      double* ei[8];
+      for (int w = 0; w < 8; ++w) dr[w] = d_re[w].data(), di[w] = d_im[w].data(), er[w] = e_re[w].data(), ei[w] = e_im[w].data();
+      l2l(l_re.data(), l_im.data(), shifts, 0.5, count, p, dr, di);
+      l2l_rotated(l_re.data(), l_im.data(), shifts, 0.5, count, p, er, ei);
+      for (int w = 0; w < count; ++w) {
+        INFO("child " << w);
+        CHECK(racah_difference(p, d_re[w], d_im[w], e_re[w], e_im[w]) < 1e-12);
+      }
+    }
+  }
+}
