@@ -101,28 +101,39 @@ std::optional<double> ContactEffect::collision_step(const StepContext& context, 
   const auto m = particles.mass();
   const auto neighbors = list.neighbors();
   const Material& mat = params_.particles;
-  // The fastest surface speed of a pair that touches or may touch within the particle step, and
-  // the collision time at that speed; the speed is floored at 1e-3 of max_impact_speed.
+  // Every pair that touches or may touch within the particle step limits the sub-step to its
+  // collision time (pair_collision_time: the Hertz duration, the JKR oscillation period and the
+  // time to cross the neck's range δ_C) at the speed along its normal: that speed alone drives
+  // the normal contact and its touch and break, while sliding, rolling and spin at a steady
+  // overlap change neither (their springs are resolved by the oscillation period). A pair not yet
+  // in contact takes its whole relative speed, which bounds the normal one it may reach; a
+  // particle near a wall likewise. The speed is floored at 1e-3 of max_impact_speed.
   const double floor_speed = 1e-3 * params_.max_impact_speed;
   double t = infinite;
   for (const auto& [i, k] : member_pairs_) {
     const std::uint32_t j = neighbors[k];
-    const double gap = context.domain.displacement(x[i], x[j]).norm() - r[i] - r[j];
-    const double speed = (v[i] - v[j]).norm() + w[i].norm() * r[i] + w[j].norm() * r[j];
-    if (!active_[k] && gap > 2.0 * speed * context.dt + 0.02 * (r[i] + r[j])) continue;
+    const Vec3 d = context.domain.displacement(x[i], x[j]);
+    const double distance = d.norm(), gap = distance - r[i] - r[j];
+    const Vec3 dv = v[i] - v[j];
+    const double reach_speed = dv.norm() + w[i].norm() * r[i] + w[j].norm() * r[j];
+    if (!active_[k] && gap > 2.0 * reach_speed * context.dt + 0.02 * (r[i] + r[j])) continue;
     if (!constants_ready_[k]) {
       pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), params_.laws);
       constants_ready_[k] = 1;
     }
+    const double speed = active_[k] && distance > 0.0 ? std::abs(dv.dot(d)) / distance : dv.norm();
     t = std::min(t, pair_collision_time(pair_constants_[k], params_.laws.normal, std::max(speed, floor_speed)));
   }
+  const auto id = particles.id();
   for (std::uint32_t i : set->members)
-    for (const auto& wall : context.walls) {
-      const WallProximity p = wall->proximity(x[i], context.domain);
-      const double speed = v[i].norm() + w[i].norm() * r[i];
-      if (p.distance - r[i] > 2.0 * speed * context.dt + 0.02 * r[i]) continue;
+    for (std::size_t wi = 0; wi < context.walls.size(); ++wi) {
+      const WallProximity p = context.walls[wi]->proximity(x[i], context.domain);
+      const double reach_speed = v[i].norm() + w[i].norm() * r[i];
+      if (p.distance - r[i] > 2.0 * reach_speed * context.dt + 0.02 * r[i]) continue;
       const ContactConstants c =
           contact_constants(combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), params_.laws);
+      const bool touching = wall_state_.count(id[i] * max_walls + wi) > 0;
+      const double speed = touching ? std::abs(v[i].dot(p.normal)) : v[i].norm();
       t = std::min(t, pair_collision_time(c, params_.laws.normal, std::max(speed, floor_speed)));
     }
   if (!std::isfinite(t)) return std::nullopt;

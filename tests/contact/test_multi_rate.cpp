@@ -282,3 +282,36 @@ TEST_CASE("the contact forces on a collision set are those of the full pair loop
   for (std::size_t i = 0; i < n; ++i) touched += !member[i] && f_set[i] != Vec3::Zero();
   CHECK(touched == 0);
 }
+
+TEST_CASE("the adaptive sub-step of a contact rolling at a steady overlap follows its normal speed") {
+  // Two adhered spheres at the JKR equilibrium overlap, one launched sideways with a spin, so that
+  // it rolls and slides round the other at 0.5 m/s without approaching it. Only the speed along
+  // the normal drives the normal contact (its touch and break), so the adaptive sub-step is set
+  // by the contact's oscillation period, not by the 0.5 m/s, and still reproduces the fixed
+  // sub-step (the contact's collision time at max_impact_speed = 1 m/s) to within the first-
+  // order error of the force jumps: 1e-3 of the relative displacement, as the impacts above.
+  const ContactParams cp{.particles = silica(1e-3), .walls = silica(1e-3), .laws = {}, .max_impact_speed = 1.0};
+  const ContactEffect probe(cp);
+  const double modulus = 2e8 / (2 * (1 - 0.33 * 0.33)), radius = 0.5 * rp;  // the pair's E* and R*
+  const double overlap = overlap_ratio(1.0) * critical_overlap(equilibrium_contact_radius(1e-3, radius, modulus), radius);
+  Vec3 final_offset[2];
+  std::uint64_t substeps[2];
+  for (int adaptive = 0; adaptive < 2; ++adaptive) {
+    Simulation sim(Domain(Vec3::Constant(-20e-6), Vec3::Constant(20e-6), {false, false, false}),
+                   params_for(probe, {true, false, adaptive == 1}, 0.0));
+    sim.add_effect<ContactEffect>(cp);
+    sim.add_particle({.position = Vec3::Zero(), .radius = rp, .density = rho});
+    sim.add_particle({.position = Vec3(2 * rp - overlap, 0, 0), .velocity = Vec3(0, 0.5, 0),
+                      .angular_velocity = Vec3(0, 0, 0.5 / rp), .radius = rp, .density = rho});
+    sim.run_until(2e-6);
+    const auto x = sim.particles().position();
+    const std::size_t a = sim.particles().id()[0] == 0 ? 0 : 1;
+    final_offset[adaptive] = x[1 - a] - x[a];
+    substeps[adaptive] = sim.multi_rate_stats().substeps;
+    CHECK(sim.multi_rate_stats().missed_contacts == 0);
+  }
+  INFO("offset " << final_offset[0].transpose() << " (fixed sub-step, " << substeps[0] << " sub-steps) against "
+                 << final_offset[1].transpose() << " (adaptive, " << substeps[1] << ")");
+  CHECK((final_offset[1] - final_offset[0]).norm() <= 1e-3 * final_offset[0].norm());
+  CHECK(substeps[1] * 3 < substeps[0]);  // measured: 230 against 46 000 (the full speed, 1 m/s, gave the fixed step)
+}
