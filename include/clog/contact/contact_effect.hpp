@@ -39,8 +39,10 @@ class ContactEffect final : public Effect {
   EffectRate rate() const override { return EffectRate::collision; }
   std::optional<double> stable_time_step(const ParticleStore& particles) const override;
   /// Multi-rate: the collision time of the pairs (and wall contacts) of the collision set that
-  /// touch or may touch within the particle step, each at its own surface speed (relative
-  /// velocity plus spin, floored at 1e-3 max_impact_speed), over safety_factor.
+  /// touch or may touch within the particle step, over safety_factor; each at its own speed
+  /// along the normal if in contact (sliding, rolling and spin at a steady overlap drive neither
+  /// the normal contact nor its touch and break), at its whole relative speed if not yet; floored
+  /// at 1e-3 max_impact_speed.
   std::optional<double> collision_step(const StepContext& context, const ParticleStore& particles) override;
   void add_forces(const StepContext& context, const ParticleStore& particles, ForceSink sink) override;
   void save_state(BinaryWriter& out) const override;

@@ -47,7 +47,7 @@ struct MultiRateParams {
   /// With adaptive_collision_step it is the shortest sub-step ever taken.
   double collision_step = 0.0;
   /// Choose the sub-step at each particle step from the colliding pairs' own speeds
-  /// (Effect::collision_step: the contact's collision time at each pair's surface speed), never
+  /// (Effect::collision_step: for contacts, the collision time at each pair's normal speed), never
   /// shorter than collision_step; false: always collision_step.
   bool adaptive_collision_step = true;
   /// Reach of the about-to-touch test: how many steps' travel at the current speeds (>= 1).
