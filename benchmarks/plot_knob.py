@@ -1,0 +1,89 @@
+"""knob_<option>.csv and .png from the continuations of run_knob.sh: per value of the knob the
+continuation's cost and how far k/k0 strays from the reference value's."""
+import argparse
+import csv
+import os
+import re
+
+from plot_common import plt, save
+
+
+def series(path, t_start):
+    """Rows of an example-08 series.csv after t_start (in r_f/U0), as dicts of floats."""
+    with open(path, newline="") as f:
+        lines = [line for line in f.read().splitlines() if not line.startswith("#")]
+    rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(lines)]
+    return [r for r in rows if r["time_tilde"] > t_start + 1e-9]
+
+
+def stage(text, name):
+    """Wall seconds and calls of a stage of the run's timing table (0, 0 if absent)."""
+    m = re.search(r"^" + re.escape(name) + r"\s+(\d+)\s+(\S+)", text, re.M)
+    return (float(m.group(2)), int(m.group(1))) if m else (0.0, 0)
+
+
+def log_figures(path):
+    """The continuation's cost from its log: total, gas step per call, contact, gas iterations."""
+    text = open(path).read()
+    total = re.search(r"^total\s+(\S+)", text, re.M)
+    its = re.search(r"gas: \d+ steps, (\S+) momentum \+ (\S+) pressure MGPCG", text)
+    if not (total and its):
+        raise SystemExit(f"{path}: no timing table or gas summary (did the run finish?)")
+    gas_s, gas_calls = stage(text, "gas step (Eqs. 1-2)")
+    contact_s, _ = stage(text, "contact (JKR)")
+    substeps = re.search(r"multi-rate stepping: (\S+) sub-steps \((\S+) per particle step", text)
+    return {"wall_s": float(total.group(1)), "gas_step_s": gas_s / max(gas_calls, 1), "contact_s": contact_s,
+            "gas_iterations": float(its.group(1)) + float(its.group(2)),
+            "substeps_per_step": float(substeps.group(2)) if substeps else 0.0}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    for name in ("--runs", "--option", "--values", "--header", "--csv", "--png"):
+        ap.add_argument(name, required=True)
+    ap.add_argument("--t-start", type=float, required=True)
+    a = ap.parse_args()
+    values = a.values.split()
+    ref = series(os.path.join(a.runs, f"{a.option}_{values[0]}", "series.csv"), a.t_start)
+    rows = []
+    for value in values:
+        s = series(os.path.join(a.runs, f"{a.option}_{value}", "series.csv"), a.t_start)
+        if len(s) != len(ref):
+            raise SystemExit(f"{a.option} {value}: {len(s)} rows after t~ = {a.t_start}, the reference has {len(ref)}")
+        dev = [abs(x["k_over_k0"] - r["k_over_k0"]) / r["k_over_k0"] for x, r in zip(s, ref)]
+        cost = log_figures(os.path.join(a.runs, f"{a.option}_{value}.log"))
+        rows.append({a.option: value, "wall_s": f"{cost['wall_s']:.4g}", "gas_step_s": f"{cost['gas_step_s']:.4g}",
+                     "contact_s": f"{cost['contact_s']:.4g}", "gas_iterations_per_step": f"{cost['gas_iterations']:.1f}",
+                     "substeps_per_particle_step": f"{cost['substeps_per_step']:.3g}",
+                     "max_rel_dev_k": f"{max(dev):.3g}", "mean_rel_dev_k": f"{sum(dev) / len(dev):.3g}",
+                     "k_over_k0_end": f"{s[-1]['k_over_k0']:.6f}", "deposited_end": int(s[-1]["deposited"]),
+                     "passed_constriction_end": int(s[-1]["passed_constriction"]), "fluid_steps": len(s)})
+    with open(a.csv, "w", newline="") as f:
+        f.write(f"# {a.header}, t_start={a.t_start}, reference {a.option}={values[0]}\n")
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    x = [float(r[a.option]) for r in rows]
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    ax[0].plot(x[1:], [max(float(r["max_rel_dev_k"]), 1e-16) for r in rows[1:]], "o-", label="largest")
+    ax[0].plot(x[1:], [max(float(r["mean_rel_dev_k"]), 1e-16) for r in rows[1:]], "s--", label="mean")
+    ax[0].set_ylabel(f"|k/k0 - k/k0({a.option} {values[0]})| / k/k0")
+    ax[0].set_title(f"deviation over t~ = {a.t_start:g} + {len(ref)} fluid steps", fontsize=10)
+    ax[1].plot(x, [float(r["wall_s"]) for r in rows], "o-", label="continuation")
+    ax[1].plot(x, [float(r["contact_s"]) for r in rows], "s--", label="contacts")
+    ax[1].plot(x, [float(r["gas_step_s"]) * r["fluid_steps"] for r in rows], "^:", label="gas steps")
+    ax[1].set_ylabel("wall time, s (one thread)")
+    ax[1].set_title("cost of the continuation", fontsize=10)
+    for axis, log_y in ((ax[0], True), (ax[1], False)):
+        if min(x) > 0 and max(x) / min(x) > 20:
+            axis.set_xscale("log")
+        if log_y:
+            axis.set_yscale("log")
+        axis.set_xlabel(f"--{a.option}")
+        axis.grid(True, which="both", alpha=0.3)
+        axis.legend(fontsize=8)
+    save(fig, a.header, 7, a.png)
+
+
+if __name__ == "__main__":
+    main()
