@@ -341,8 +341,9 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
 
   // Particle–wall contacts (serial: few particles touch a wall at once). A contact is looked at
   // from 0.5 r away (below); in multi-rate sub-steps only the members within that band plus the
-  // neighbour skin at the particle step's start are (no particle moves a skin within one step:
-  // Simulation keeps the about-to-touch reach below it), found once per particle step.
+  // neighbour skin at the particle step's start are, found once per particle step (a particle
+  // that moved a skin within one step would miss pair contacts too: Simulation warns when its
+  // about-to-touch reach exceeds the skin, and the 0.5 r band is ten times a step's travel).
   if (context.walls.empty()) return;
   const auto id = particles.id();
   std::span<const std::uint32_t> wall_members;
