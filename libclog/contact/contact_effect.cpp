@@ -343,7 +343,8 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
   // from 0.5 r away (below); in multi-rate sub-steps only the members within that band plus the
   // neighbour skin at the particle step's start are, found once per particle step (a particle
   // that moved a skin within one step would miss pair contacts too: Simulation warns when its
-  // about-to-touch reach exceeds the skin, and the 0.5 r band is ten times a step's travel).
+  // about-to-touch reach exceeds the skin; the 0.5 r band alone is 200 steps of travel at 4 U0
+  // in the clogging scene).
   if (context.walls.empty()) return;
   const auto id = particles.id();
   std::span<const std::uint32_t> wall_members;
