@@ -243,6 +243,12 @@ const Tables& tables() {
   }
 }
 
+/// out[j W + w] = x[w]^j for j = 0 … jmax: the powers of each lane's distance.
+[[gnu::always_inline]] inline void lane_powers(const double* x, int jmax, double* out) {
+  for (int w = 0; w < W; ++w) out[w] = 1.0;
+  for (int j = 1; j <= jmax; ++j) store(out + j * W, load(out + (j - 1) * W) * load(x));
+}
+
 /// Scratch of one call: two lane vectors of (p + 1)² coefficients and the four angle tables.
 struct Scratch {
   double *u, *v, *cos_a, *sin_a, *cos_b, *sin_b;
@@ -295,8 +301,7 @@ void m2l_rotated_batch(const double* const* src_re, const double* const* src_im,
   apply(t.forward_g_inv, p, v, u);
   // along z: L̃'_k^l = (−1)^{k+l} r^{−(k+1)} Σ_{n=l}^{p−k} c(n, k, l) conj(M̃'_n^l) r^{−n}
   double rho[(P + 2) * W];  // r^{−j}
-  for (int w = 0; w < W; ++w) rho[w] = 1.0;
-  for (int j = 1; j <= p + 1; ++j) store(rho + j * W, load(rho + (j - 1) * W) * load(inv_r));
+  lane_powers(inv_r, p + 1, rho);
   for (int n = 1; n <= p; ++n) {
     const Lanes f = load(rho + n * W);
     for (int c = 0; c < 2 * n + 1; ++c) store(u + (std::size_t(n) * n + c) * W, f * load(u + (std::size_t(n) * n + c) * W));
@@ -375,10 +380,9 @@ void m2m_rotated(const double* const* child_re, const double* const* child_im, c
   phase(sc.cos_b, sc.sin_b, p, v);
   apply(t.forward_g_inv, p, v, u);
   // along z, R_j^l(s ẑ) = δ_l0 s^j / j!: M̃''_n^m = Σ_{k=m}^{n} a(n, k, m) s^{n−k} M̃'_k^m
-  double sp[(P + 1) * W];  // s^j
-  for (int w = 0; w < W; ++w) sp[w] = 1.0;
-  for (int j = 1; j <= p; ++j)
-    for (int w = 0; w < W; ++w) sp[j * W + w] = sp[(j - 1) * W + w] / inv_r[w];
+  double s[W], sp[(P + 1) * W];  // |shift|, and its powers s^j
+  for (int w = 0; w < W; ++w) s[w] = 1.0 / inv_r[w];
+  lane_powers(s, p, sp);
   for (int m = 0; m <= p; ++m)
     for (int n = m; n <= p; ++n) {
       const double* a = &t.shift[(std::size_t(m) * (P + 1) + n) * (P + 1)];
@@ -435,10 +439,9 @@ void l2l_rotated(const double* parent_re, const double* parent_im, const double 
   phase_inverse(sc.cos_b, sc.sin_b, p, v);
   apply(t.back_g_inv, p, v, u);
   // along z: L̃''_j^m = Σ_{k=j}^{p} a(k, j, m) s^{k−j} L̃'_k^m
-  double sp[(P + 1) * W];
-  for (int w = 0; w < W; ++w) sp[w] = 1.0;
-  for (int j = 1; j <= p; ++j)
-    for (int w = 0; w < W; ++w) sp[j * W + w] = sp[(j - 1) * W + w] / inv_r[w];
+  double s[W], sp[(P + 1) * W];  // |shift|, and its powers s^j
+  for (int w = 0; w < W; ++w) s[w] = 1.0 / inv_r[w];
+  lane_powers(s, p, sp);
   for (int m = 0; m <= p; ++m)
     for (int j = m; j <= p; ++j) {
       const std::size_t column = m == 0 ? 0 : 2 * m - 1;
