@@ -28,6 +28,29 @@ std::size_t linear(const Index3& n, int i, int j, int k) {
          static_cast<std::size_t>(n[0]) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(k));
 }
 
+/// The couplings of the nodes of row (j, k) — kx[i] on the low x face of node i, the y and z faces
+/// below and above the row — and its neighbour rows (−1 beyond the end of a bounded axis).
+struct RowCouplings {
+  const double *kx, *ky_lo, *ky_hi, *kz_lo, *kz_hi;
+  int jm, jp, km, kp;
+};
+
+RowCouplings row_couplings(const CellOperator& op, int j, int k) {
+  const int ny = op.cells[1], nz = op.cells[2];
+  const Index3 fx = face_extent(op, 0), fy = face_extent(op, 1), fz = face_extent(op, 2);
+  RowCouplings c;
+  c.kx = op.face_coupling[0].data() + linear(fx, 0, j, k);
+  c.ky_lo = op.face_coupling[1].data() + linear(fy, 0, j, k);
+  c.ky_hi = op.face_coupling[1].data() + linear(fy, 0, op.periodic[1] ? (j + 1) % ny : j + 1, k);
+  c.kz_lo = op.face_coupling[2].data() + linear(fz, 0, j, k);
+  c.kz_hi = op.face_coupling[2].data() + linear(fz, 0, j, op.periodic[2] ? (k + 1) % nz : k + 1);
+  c.jm = j > 0 ? j - 1 : (op.periodic[1] ? ny - 1 : -1);
+  c.jp = j < ny - 1 ? j + 1 : (op.periodic[1] ? 0 : -1);
+  c.km = k > 0 ? k - 1 : (op.periodic[2] ? nz - 1 : -1);
+  c.kp = k < nz - 1 ? k + 1 : (op.periodic[2] ? 0 : -1);
+  return c;
+}
+
 /// y = A x on the interior nodes 1 … nx−2 of a row whose four y and z neighbour rows exist; an
 /// inactive node (diag 0) keeps y = x. The pointers never alias (restrict), so it vectorises.
 void interior_row(int nx, const double* __restrict diag, const double* __restrict xc, const double* __restrict kx,
@@ -171,25 +194,18 @@ void MultigridCG::compute_diagonals() {
     // diag = e_c + Σ K_f over the faces with a neighbour across, added axis by axis, low face first.
     level.diag.resize(volume(op.cells));
     const Index3& n = op.cells;
-    const std::array<Index3, 3> fe{face_extent(op, 0), face_extent(op, 1), face_extent(op, 2)};
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j) {
         const std::size_t row = linear(n, 0, j, k);
-        const double* kx = op.face_coupling[0].data() + linear(fe[0], 0, j, k);
-        const double* ky_lo = op.face_coupling[1].data() + linear(fe[1], 0, j, k);
-        const double* ky_hi = op.face_coupling[1].data() + linear(fe[1], 0, op.periodic[1] ? (j + 1) % n[1] : j + 1, k);
-        const double* kz_lo = op.face_coupling[2].data() + linear(fe[2], 0, j, k);
-        const double* kz_hi = op.face_coupling[2].data() + linear(fe[2], 0, j, op.periodic[2] ? (k + 1) % n[2] : k + 1);
-        const bool y_low = j > 0 || op.periodic[1], y_high = j < n[1] - 1 || op.periodic[1];
-        const bool z_low = k > 0 || op.periodic[2], z_high = k < n[2] - 1 || op.periodic[2];
+        const RowCouplings c = row_couplings(op, j, k);
         for (int i = 0; i < n[0]; ++i) {
           double d = op.extra_diagonal[row + static_cast<std::size_t>(i)];
-          if (i > 0 || op.periodic[0]) d += kx[i];
-          if (i < n[0] - 1 || op.periodic[0]) d += kx[op.periodic[0] && i == n[0] - 1 ? 0 : i + 1];
-          if (y_low) d += ky_lo[i];
-          if (y_high) d += ky_hi[i];
-          if (z_low) d += kz_lo[i];
-          if (z_high) d += kz_hi[i];
+          if (i > 0 || op.periodic[0]) d += c.kx[i];
+          if (i < n[0] - 1 || op.periodic[0]) d += c.kx[op.periodic[0] && i == n[0] - 1 ? 0 : i + 1];
+          if (c.jm >= 0) d += c.ky_lo[i];
+          if (c.jp >= 0) d += c.ky_hi[i];
+          if (c.km >= 0) d += c.kz_lo[i];
+          if (c.kp >= 0) d += c.kz_hi[i];
           level.diag[row + static_cast<std::size_t>(i)] = d;
         }
       }
@@ -203,26 +219,18 @@ void MultigridCG::apply_rows(const Level& level, const double* x, double* y, Fin
   // then works on the row of y while it is in cache (a Jacobi update, or nothing).
   const CellOperator& op = level.op;
   const int nx = op.cells[0], ny = op.cells[1], nz = op.cells[2];
-  const Index3 fx = face_extent(op, 0), fy = face_extent(op, 1), fz = face_extent(op, 2);
   const std::size_t rows = static_cast<std::size_t>(nz) * static_cast<std::size_t>(ny);
   parallel_for(rows, volume(op.cells) > kParallelCells ? 0 : rows + 1, [&](std::size_t kj) {
     const int k = static_cast<int>(kj / static_cast<std::size_t>(ny)), j = static_cast<int>(kj % static_cast<std::size_t>(ny));
-    const int jm = j > 0 ? j - 1 : (op.periodic[1] ? ny - 1 : -1);
-    const int jp = j < ny - 1 ? j + 1 : (op.periodic[1] ? 0 : -1);
-    const int km = k > 0 ? k - 1 : (op.periodic[2] ? nz - 1 : -1);
-    const int kp = k < nz - 1 ? k + 1 : (op.periodic[2] ? 0 : -1);
+    const RowCouplings c = row_couplings(op, j, k);
+    const double *kx = c.kx, *ky_lo = c.ky_lo, *ky_hi = c.ky_hi, *kz_lo = c.kz_lo, *kz_hi = c.kz_hi;
     const double* xc = x + linear(op.cells, 0, j, k);
     double* yc = y + linear(op.cells, 0, j, k);
     const double* diag = level.diag.data() + linear(op.cells, 0, j, k);
-    const double* kx = op.face_coupling[0].data() + linear(fx, 0, j, k);  // kx[i]: low face of node i
-    const double* ky_lo = op.face_coupling[1].data() + linear(fy, 0, j, k);
-    const double* ky_hi = op.face_coupling[1].data() + linear(fy, 0, op.periodic[1] ? (j + 1) % ny : j + 1, k);
-    const double* kz_lo = op.face_coupling[2].data() + linear(fz, 0, j, k);
-    const double* kz_hi = op.face_coupling[2].data() + linear(fz, 0, j, op.periodic[2] ? (k + 1) % nz : k + 1);
-    const double* xjm = jm >= 0 ? x + linear(op.cells, 0, jm, k) : nullptr;
-    const double* xjp = jp >= 0 ? x + linear(op.cells, 0, jp, k) : nullptr;
-    const double* xkm = km >= 0 ? x + linear(op.cells, 0, j, km) : nullptr;
-    const double* xkp = kp >= 0 ? x + linear(op.cells, 0, j, kp) : nullptr;
+    const double* xjm = c.jm >= 0 ? x + linear(op.cells, 0, c.jm, k) : nullptr;
+    const double* xjp = c.jp >= 0 ? x + linear(op.cells, 0, c.jp, k) : nullptr;
+    const double* xkm = c.km >= 0 ? x + linear(op.cells, 0, j, c.km) : nullptr;
+    const double* xkp = c.kp >= 0 ? x + linear(op.cells, 0, j, c.kp) : nullptr;
     if (xjm && xjp && xkm && xkp && nx > 2) {
       // Every y and z neighbour row exists (the usual case; always on axes periodic in y and z):
       // one pass over the row, in the same order of operations as the general path below.
