@@ -31,10 +31,14 @@ def log_figures(path):
         raise SystemExit(f"{path}: no timing table or gas summary (did the run finish?)")
     gas_s, gas_calls = stage(text, "gas step (Eqs. 1-2)")
     contact_s, _ = stage(text, "contact (JKR)")
+    coulomb = re.search(r"^coulomb \(.*?\)\s+(\d+)\s+(\S+)", text, re.M)
     substeps = re.search(r"multi-rate stepping: (\S+) sub-steps \((\S+) per particle step", text)
+    particle = re.search(r"(\S+) colliding particle sub-steps", text)
     return {"wall_s": float(total.group(1)), "gas_step_s": gas_s / max(gas_calls, 1), "contact_s": contact_s,
+            "coulomb_s": float(coulomb.group(2)) if coulomb else 0.0,
             "gas_iterations": float(its.group(1)) + float(its.group(2)),
-            "substeps_per_step": float(substeps.group(2)) if substeps else 0.0}
+            "substeps_per_step": float(substeps.group(2)) if substeps else 0.0,
+            "particle_substeps": float(particle.group(1)) if particle else 0.0}
 
 
 def main():
@@ -53,8 +57,10 @@ def main():
         dev = [abs(x["k_over_k0"] - r["k_over_k0"]) / r["k_over_k0"] for x, r in zip(s, ref)]
         cost = log_figures(os.path.join(a.runs, f"{a.option}_{value}.log"))
         rows.append({a.option: value, "wall_s": f"{cost['wall_s']:.4g}", "gas_step_s": f"{cost['gas_step_s']:.4g}",
-                     "contact_s": f"{cost['contact_s']:.4g}", "gas_iterations_per_step": f"{cost['gas_iterations']:.1f}",
+                     "contact_s": f"{cost['contact_s']:.4g}", "coulomb_s": f"{cost['coulomb_s']:.4g}",
+                     "gas_iterations_per_step": f"{cost['gas_iterations']:.1f}",
                      "substeps_per_particle_step": f"{cost['substeps_per_step']:.3g}",
+                     "particle_substeps": f"{cost['particle_substeps']:.3g}",
                      "max_rel_dev_k": f"{max(dev):.3g}", "mean_rel_dev_k": f"{sum(dev) / len(dev):.3g}",
                      "k_over_k0_end": f"{s[-1]['k_over_k0']:.6f}", "deposited_end": int(s[-1]["deposited"]),
                      "passed_constriction_end": int(s[-1]["passed_constriction"]), "fluid_steps": len(s)})
@@ -63,7 +69,11 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    x = [float(r[a.option]) for r in rows]
+    try:
+        x = [float(r[a.option]) for r in rows]
+        numeric = True
+    except ValueError:  # a choice (e.g. --collision-step): the values side by side
+        x, numeric = list(range(len(rows))), False
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
     ax[0].plot(x[1:], [max(float(r["max_rel_dev_k"]), 1e-16) for r in rows[1:]], "o-", label="largest")
     ax[0].plot(x[1:], [max(float(r["mean_rel_dev_k"]), 1e-16) for r in rows[1:]], "s--", label="mean")
@@ -72,11 +82,15 @@ def main():
     ax[1].plot(x, [float(r["wall_s"]) for r in rows], "o-", label="continuation")
     ax[1].plot(x, [float(r["contact_s"]) for r in rows], "s--", label="contacts")
     ax[1].plot(x, [float(r["gas_step_s"]) * r["fluid_steps"] for r in rows], "^:", label="gas steps")
+    if any(float(r["coulomb_s"]) > 0 for r in rows):
+        ax[1].plot(x, [float(r["coulomb_s"]) for r in rows], "v-.", label="Coulomb")
     ax[1].set_ylabel("wall time, s (one thread)")
     ax[1].set_title("cost of the continuation", fontsize=10)
     for axis, log_y in ((ax[0], True), (ax[1], False)):
-        if min(x) > 0 and max(x) / min(x) > 20:
+        if numeric and min(x) > 0 and max(x) / min(x) > 20:
             axis.set_xscale("log")
+        if not numeric:
+            axis.set_xticks(x, values)
         if log_y:
             axis.set_yscale("log")
         axis.set_xlabel(f"--{a.option}")

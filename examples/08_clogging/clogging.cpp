@@ -31,13 +31,13 @@
 //
 // Run: build/bin/clog_clogging --help   (every option with its range and default), or
 //      build/bin/clog_clogging [--t-end 120] [--kappa-q 0.079] [--surface-energy 0.012]
-//        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200]
+//        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200] [--coulomb-refresh-distance 0]
 //        [--coulomb-method auto] [--coulomb-images open] [--max-substeps 10000] [--clog-window 10]
 //        [--frames 24] [--seed 1] [--output out/08_clogging] [--restart FILE] [--quiet]
 //        [--particle-radius 1] [--adhesion-parameter AD] [--snapshots N,N,...] [--kernel-width 3]
 //        [--one-way] [--explain-permeability] [--checkpoint-every 10] [--overwrite]
 //        [--stepping multi-rate] [--fluid-step 0.05] [--particle-step N] [--collision-step adaptive]
-//        [--rest-speed 1e-3] [--rest-force 0.05]
+//        [--oscillation-steps 20] [--rest-speed 1e-3] [--rest-force 0.05]
 // =================================================================================================
 
 #include <algorithm>
@@ -84,6 +84,7 @@ struct Parameters {
   bool overwrite = false;                     // --overwrite: replace another run's output folder
   double fiber_x_in_rp = 50.0;                // fiber axis along x / r_p (the paper leaves it open; README)
   int coulomb_refresh = 200;                  // Coulomb field every k particle steps (README)
+  double coulomb_refresh_distance = 0.0;      // --coulomb-refresh-distance: instead, when a charge moved this far (r_p)
   std::string coulomb_method = "auto";        // slab method in yz: auto (by expected charges), ewald, pme
   std::string coulomb_images = "open";        // which images the Coulomb sum includes: open, shell, all (README)
   int max_substeps = 10000;                   // cap on particle steps per fluid step
@@ -91,7 +92,9 @@ struct Parameters {
   double particle_step_in_collision = 0.0;    // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
   double fluid_step_tilde = 0.05;             // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit; README)
   double gas_tolerance = 1e-6;                // --gas-tolerance: relative residual of a gas step's linear solves
-  bool adaptive_collision_step = true;        // --collision-step adaptive (from the pairs' speeds) or fixed
+  bool adaptive_collision_step = true;        // --collision-step two-level or adaptive (from the pairs' speeds), or fixed
+  bool two_level_substeps = false;            // --collision-step two-level: impacts apart from the settled contacts
+  double oscillation_steps = 20.0;            // --oscillation-steps: adaptive sub-steps per contact oscillation period
   double rest_speed_in_U0 = 1e-3;             // multi-rate: a calm particle is slower than this × U0
   double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
   double clog_window_tilde = 10.0;            // clogged: nothing through the gap for this long (t~)
@@ -125,6 +128,8 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--grid-spacing", p.grid_spacing_in_rp, "gas grid spacing h, in r_p (dividing 300, 30 and 40)").range(0.5, 5.0);
   cli.add("--fiber-x", p.fiber_x_in_rp, "fiber axis x, in r_p").range(30.0, 270.0);
   cli.add("--coulomb-refresh", p.coulomb_refresh, "Coulomb field every k particle steps").range(1, 1e6);
+  cli.add("--coulomb-refresh-distance", p.coulomb_refresh_distance,
+          "Coulomb field when some charge has moved this far, in r_p (0: every --coulomb-refresh steps)").range(0.0, 1.0);
   cli.add("--coulomb-method", p.coulomb_method, "slab method with --coulomb-images all").choices({"auto", "ewald", "pme"});
   cli.add("--coulomb-images", p.coulomb_images, "images in the Coulomb sum (README)").choices({"open", "shell", "all"});
   cli.add("--max-substeps", p.max_substeps, "cap on particle steps per fluid step").range(1, 1e6);
@@ -134,7 +139,9 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--fluid-step", p.fluid_step_tilde, "fluid step in r_f / U0 (0: the gas's Courant limit)").range(0.0, 1.0);
   cli.add("--gas-tolerance", p.gas_tolerance, "relative residual of each linear solve of a gas step").range(1e-12, 1e-3);
   std::string collision_step = "adaptive";
-  cli.add("--collision-step", collision_step, "collision step from the pairs' speeds, or fixed").choices({"adaptive", "fixed"});
+  cli.add("--collision-step", collision_step, "collision sub-steps from the pairs' speeds in two groups or one, or fixed")
+      .choices({"two-level", "adaptive", "fixed"});
+  cli.add("--oscillation-steps", p.oscillation_steps, "adaptive: sub-steps per oscillation period of a contact").range(4.0, 1000.0);
   cli.add("--rest-speed", p.rest_speed_in_U0, "multi-rate: a calm particle is slower than this, in U0").range(1e-8, 0.1);
   cli.add("--rest-force", p.rest_force_in_stokes, "multi-rate: and carries less than this, in 6 pi mu r_p U0").range(1e-6, 10.0);
   cli.add("--clog-window", p.clog_window_tilde, "clogged: nothing through the gap for this long, in r_f / U0").range(0.1, 1e4);
@@ -155,7 +162,8 @@ Parameters parse(int argc, char** argv, bool& help) {
   if (help) return p;
   p.rp = radius_um * 1e-6;
   p.particle_step_in_collision = particle_step;
-  p.adaptive_collision_step = collision_step == "adaptive";
+  p.adaptive_collision_step = collision_step != "fixed";
+  p.two_level_substeps = collision_step == "two-level";
   std::sort(p.snapshots.begin(), p.snapshots.end());
   const bool surface_energy_given = cli.given("--surface-energy");
   if (p.adhesion != 0.0 && surface_energy_given)
@@ -236,13 +244,18 @@ std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
                      "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, adaptive = {}, "
-                     "rest = {} U0 {} F_St{}",
+                     "rest = {} U0 {} F_St{}{}{}{}",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
                      p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
                      p.adaptive_collision_step, p.rest_speed_in_U0, p.rest_force_in_stokes,
-                     // Runs from before the option solved to 1e-8 and have no such field: 1e-8 keeps their identity.
-                     p.gas_tolerance == 1e-8 ? std::string() : fmt::format(", gas_tolerance = {}", p.gas_tolerance));
+                     // Runs from before these options (gas solves to 1e-8, 20 sub-steps per contact
+                     // oscillation) have no such field: their values keep the identity.
+                     p.gas_tolerance == 1e-8 ? std::string() : fmt::format(", gas_tolerance = {}", p.gas_tolerance),
+                     p.oscillation_steps == 20.0 ? std::string() : fmt::format(", oscillation_steps = {}", p.oscillation_steps),
+                     p.two_level_substeps && p.stepping == "multi-rate" ? ", two_level_substeps = true" : "",
+                     p.coulomb_refresh_distance == 0.0 ? std::string()
+                                                       : fmt::format(", coulomb_refresh_distance = {} r_p", p.coulomb_refresh_distance));
 }
 
 void claim_output_folder(const Parameters& p) {
@@ -322,7 +335,8 @@ int main(int argc, char** argv) try {
                              .surface_energy = par.surface_energy};
   auto sampler = std::make_shared<coupling::GridGasSampler>(gas);
   auto contact = std::make_unique<contact::ContactEffect>(
-      contact::ContactParams{.particles = material, .walls = material, .laws = {}, .max_impact_speed = 4 * par.U0});
+      contact::ContactParams{.particles = material, .walls = material, .laws = {}, .max_impact_speed = 4 * par.U0,
+                             .oscillation_steps = par.oscillation_steps});
   auto drag = std::make_unique<drag::DragEffect>(GasProperties{.viscosity = par.mu, .density = par.rho_f}, sampler,
                                                  drag::make_drag_closure("benyahia"));
   // The rates (DESIGN.md, "One coupled step"): the collision step Δt_c resolves the JKR contact
@@ -349,6 +363,7 @@ int main(int argc, char** argv) try {
     const double stokes_drag = 6 * units::pi * par.mu * rp * par.U0;
     stepping.multi_rate = {.enabled = true, .collision_step = dt_c,
                            .adaptive_collision_step = par.adaptive_collision_step,
+                           .two_level_substeps = par.two_level_substeps,
                            .rest_speed = par.rest_speed_in_U0 * par.U0,
                            .rest_force = par.rest_force_in_stokes * stokes_drag};
   }
@@ -361,7 +376,7 @@ int main(int argc, char** argv) try {
                                             .images = electrostatics::image_treatment_from_name(par.coulomb_images),
                                             .box_lo = domain.lo(), .box_hi = domain.hi(), .accuracy = 1e-4,
                                             .permittivity = par.eps, .expected_charges = 2000};
-    sim.add_effect<electrostatics::CoulombEffect>(field, coulomb_period);
+    sim.add_effect<electrostatics::CoulombEffect>(field, coulomb_period, par.coulomb_refresh_distance * rp);
   }
   // The inlet: particles seeded at x = r_p with the gas velocity, injected every 50 collision
   // steps' worth of time (every particle step under multi-rate stepping).
@@ -429,9 +444,12 @@ int main(int argc, char** argv) try {
     io::write_checkpoint(checkpoint, sim, gas, state.bytes());
   };
   const double t_end = par.t_end_tilde * par.time_unit();
-  fmt::print("  {} stepping: particle step {:.3g} s, collision step {:.3g} s, charge {:.3g} C, Coulomb every {} "
-             "particle steps, t_end = {} r_f/U0 = {:.3g} s\n",
-             par.stepping, dt_p, dt_c, q, coulomb_period, par.t_end_tilde, t_end);
+  fmt::print("  {} stepping: particle step {:.3g} s, collision step {:.3g} s, charge {:.3g} C, Coulomb {}, "
+             "t_end = {} r_f/U0 = {:.3g} s\n",
+             par.stepping, dt_p, dt_c, q,
+             par.coulomb_refresh_distance > 0 ? fmt::format("when a charge has moved {} r_p", par.coulomb_refresh_distance)
+                                              : fmt::format("every {} particle steps", coulomb_period),
+             par.t_end_tilde, t_end);
 
   // Step 5: the coupled loop; the fluid step is --fluid-step, or the gas's advective limit
   // (Courant 1/2), capped at --max-substeps particle steps.
@@ -561,14 +579,15 @@ int main(int argc, char** argv) try {
   fmt::print("  gas: {}\n", gas_tally.describe(par.gas_tolerance));
   if (multi_rate) {
     const MultiRateStats& m = sim.multi_rate_stats();
-    fmt::print("  multi-rate stepping: {:.3g} sub-steps ({:.3g} per particle step that had colliding particles), "
-               "{:.3g} colliding particle sub-steps; at the end {} free, "
+    fmt::print("  multi-rate stepping: {:.3g} sub-steps ({:.3g} per particle step that had colliding particles; "
+               "{:.3g} coarse ones, {} steps in two levels), {:.3g} colliding particle sub-steps; at the end {} free, "
                "{} colliding, {} at rest; came to rest {} times, woken {} times (struck {}, load {}, check {}); "
                "missed contacts {}\n",
                double(m.substeps), double(m.substeps) / std::max(1.0, double(m.steps_with_collisions)),
-               double(m.collision_substeps),
-               m.free, m.colliding, m.resting, m.rested, m.woken_struck + m.woken_load + m.woken_check,
-               m.woken_struck, m.woken_load, m.woken_check, m.missed_contacts);
+               double(m.coarse_substeps) / std::max(1.0, double(m.steps_with_collisions)), m.two_level_steps,
+               double(m.collision_substeps), m.free, m.colliding, m.resting, m.rested,
+               m.woken_struck + m.woken_load + m.woken_check, m.woken_struck, m.woken_load, m.woken_check,
+               m.missed_contacts);
   }
   TimerTable table = runner.timers();  // the particle stages, then the gas
   table.merge(gas_timers);

@@ -35,6 +35,9 @@ ContactEffect::ContactEffect(const ContactParams& params) : params_(params) {
   require_positive("ContactEffect", "max_impact_speed", params.max_impact_speed);
   if (!(params.safety_factor >= 1.0))
     throw_out_of_range("ContactEffect", "safety_factor", params.safety_factor, ">= 1");
+  // Velocity Verlet is stable on a harmonic oscillation for ω Δt < 2, i.e. more than π steps per period.
+  if (!(params.oscillation_steps >= 4.0))
+    throw_out_of_range("ContactEffect", "oscillation_steps", params.oscillation_steps, ">= 4");
   params.laws.validate("ContactEffect: laws");
 }
 
@@ -49,29 +52,38 @@ std::string ContactEffect::name() const {
 
 namespace {
 
-// Collision time of one pair of bodies meeting at `speed`: the Hertz duration and, with adhesion,
-// the small-oscillation period at the zero-load point and the time to cross the adhesive range,
-// whichever is shortest (ContactEffect::collision_time).
-double pair_collision_time(const ContactConstants& c, NormalModel model, double speed) {
+// The two time scales of one pair of bodies meeting at `speed`: the impact's (the Hertz duration
+// and, with adhesion, the time to cross the adhesive range) and, with adhesion, the
+// small-oscillation period of the contact at its zero-load point (infinite without adhesion).
+struct PairTimes {
+  double impact, oscillation;
+};
+PairTimes pair_times(const ContactConstants& c, NormalModel model, double speed) {
   // Hertz impact duration (Johnson 1985, Eq. 11.24, with F = (4/3) E* √R δ^{3/2}).
-  double t = 2.868 * std::pow(c.mass * c.mass / (c.radius * c.modulus * c.modulus * speed), 0.2);
+  PairTimes t{2.868 * std::pow(c.mass * c.mass / (c.radius * c.modulus * c.modulus * speed), 0.2), infinite};
   if (model == NormalModel::jkr && c.pull_off_force > 0.0) {
     // Stiffness of the JKR contact at equilibrium (â = 1): dF/dδ = 1.8 F_C / (6^{1/3} δ_C).
     const double k = 1.8 * c.pull_off_force / (cbrt6 * c.critical_overlap);
-    t = std::min(t, 2.0 * pi * std::sqrt(c.mass / k));
+    t.oscillation = 2.0 * pi * std::sqrt(c.mass / k);
     // The neck's range δ_C must be resolved at the fastest speed: the force jumps by (8/9) F_C
     // at touch and by (5/9) F_C at break, and the step that straddles a jump errs by about
     // F·v·Δt in energy, against the work of separation ~0.46 F_C δ_C.
-    t = std::min(t, c.critical_overlap / speed);
+    t.impact = std::min(t.impact, c.critical_overlap / speed);
   } else if (model == NormalModel::dmt && c.pull_off_force > 0.0) {
     // DMT (dmt.hpp): zero load at δ_0, where Hertz's force equals F_C; stiffness there 2 E* √(R δ_0).
     const double delta_0 = dmt_equilibrium_overlap(c.pull_off_force, c.radius, c.modulus);
-    t = std::min(t, 2.0 * pi * std::sqrt(c.mass / dmt_contact_stiffness(delta_0, c.radius, c.modulus)));
+    t.oscillation = 2.0 * pi * std::sqrt(c.mass / dmt_contact_stiffness(delta_0, c.radius, c.modulus));
     // The force jumps by F_C at touch and at break; the adhesive well holds 0.6 F_C δ_0
     // (∫_0^{δ_0} (F_C − K δ^{3/2}) dδ), so δ_0 must be resolved at the fastest speed, as δ_C for JKR.
-    t = std::min(t, delta_0 / speed);
+    t.impact = std::min(t.impact, delta_0 / speed);
   }
   return t;
+}
+
+// Collision time of one pair (ContactEffect::collision_time): the shortest of its time scales.
+double pair_collision_time(const ContactConstants& c, NormalModel model, double speed) {
+  const PairTimes t = pair_times(c, model, speed);
+  return std::min(t.impact, t.oscillation);
 }
 
 }  // namespace
@@ -88,9 +100,10 @@ double ContactEffect::collision_time(double radius, double density) const {
   return t;
 }
 
-std::optional<double> ContactEffect::collision_step(const StepContext& context, const ParticleStore& particles) {
+void ContactEffect::limit_collision_steps(const StepContext& context, const ParticleStore& particles,
+                                          std::span<double> need) {
   const CollisionSet* set = context.collision_set;
-  if (set == nullptr || set->members.empty() || context.neighbors == nullptr) return std::nullopt;
+  if (set == nullptr || set->members.empty() || context.neighbors == nullptr) return;
   const NeighborList& list = *context.neighbors;
   if (list.build_count() != list_build_ || particles.layout_version() != list_layout_) remap_history(particles, list);
   refresh_member_pairs(*set, list, particles);
@@ -101,15 +114,19 @@ std::optional<double> ContactEffect::collision_step(const StepContext& context, 
   const auto m = particles.mass();
   const auto neighbors = list.neighbors();
   const Material& mat = params_.particles;
-  // Every pair that touches or may touch within the particle step limits the sub-step to its
-  // collision time (pair_collision_time: the Hertz duration, the JKR oscillation period and the
-  // time to cross the neck's range δ_C) at the speed along its normal: that speed alone drives
-  // the normal contact and its touch and break, while sliding, rolling and spin at a steady
-  // overlap change neither (their springs are resolved by the oscillation period). A pair not yet
-  // in contact takes its whole relative speed, which bounds the normal one it may reach; a
-  // particle near a wall likewise. The speed is floored at 1e-3 of max_impact_speed.
+  // Every pair that touches or may touch within the particle step limits the sub-step of its
+  // members: its impact time (the Hertz duration, the time to cross the neck's range δ_C) over
+  // safety_factor and its oscillation period over oscillation_steps, at the speed along its
+  // normal: that speed alone drives the normal contact and its touch and break, while sliding,
+  // rolling and spin at a steady overlap change neither (their springs are resolved by the
+  // oscillation period). A pair not yet in contact takes its whole relative speed, which bounds
+  // the normal one it may reach; a particle near a wall likewise. The speed is floored at 1e-3 of
+  // max_impact_speed.
   const double floor_speed = 1e-3 * params_.max_impact_speed;
-  double t = infinite;
+  const auto pair_step = [&](const ContactConstants& c, double speed) {
+    const PairTimes t = pair_times(c, params_.laws.normal, std::max(speed, floor_speed));
+    return std::min(t.impact / params_.safety_factor, t.oscillation / params_.oscillation_steps);
+  };
   for (const auto& [i, k] : member_pairs_) {
     const std::uint32_t j = neighbors[k];
     const Vec3 d = context.domain.displacement(x[i], x[j]);
@@ -122,7 +139,23 @@ std::optional<double> ContactEffect::collision_step(const StepContext& context, 
       constants_ready_[k] = 1;
     }
     const double speed = active_[k] && distance > 0.0 ? std::abs(dv.dot(d)) / distance : dv.norm();
-    t = std::min(t, pair_collision_time(pair_constants_[k], params_.laws.normal, std::max(speed, floor_speed)));
+    const double step = pair_step(pair_constants_[k], speed);
+    if (set->member[i]) need[i] = std::min(need[i], step);
+    if (set->member[j]) need[j] = std::min(need[j], step);
+  }
+  // An impact's force reaches the particles in contact with the struck one within the impact:
+  // each member takes the shortest need of the members it touches (one contact further), so
+  // that under two-level sub-steps (multi_rate.hpp) the pairs around an impact are fine ones.
+  for (const auto& [i, k] : member_pairs_) {
+    const std::uint32_t j = neighbors[k];
+    if (!active_[k] || !set->member[i] || !set->member[j]) continue;
+    spread_[k] = std::min(need[i], need[j]);
+  }
+  for (const auto& [i, k] : member_pairs_) {
+    const std::uint32_t j = neighbors[k];
+    if (!active_[k] || !set->member[i] || !set->member[j]) continue;
+    need[i] = std::min(need[i], spread_[k]);
+    need[j] = std::min(need[j], spread_[k]);
   }
   const auto id = particles.id();
   for (std::uint32_t i : set->members)
@@ -134,10 +167,8 @@ std::optional<double> ContactEffect::collision_step(const StepContext& context, 
           contact_constants(combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), params_.laws);
       const bool touching = wall_state_.count(id[i] * max_walls + wi) > 0;
       const double speed = touching ? std::abs(v[i].dot(p.normal)) : v[i].norm();
-      t = std::min(t, pair_collision_time(c, params_.laws.normal, std::max(speed, floor_speed)));
+      need[i] = std::min(need[i], pair_step(c, speed));
     }
-  if (!std::isfinite(t)) return std::nullopt;
-  return t / params_.safety_factor;
 }
 
 void ContactEffect::refresh_member_pairs(const CollisionSet& set, const NeighborList& list,
@@ -151,6 +182,14 @@ void ContactEffect::refresh_member_pairs(const CollisionSet& set, const Neighbor
   for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
       if (set.member[i] || set.member[neighbors[k]]) member_pairs_.push_back({std::uint32_t(i), k});
+  // Two-level sub-steps: the pairs with a fine member first, then the others.
+  fine_pairs_ = member_pairs_.size();
+  if (!set.fine.empty())
+    fine_pairs_ = std::size_t(std::stable_partition(member_pairs_.begin(), member_pairs_.end(),
+                                                    [&](const MemberPair& p) {
+                                                      return set.fine[p.i] || set.fine[neighbors[p.k]];
+                                                    }) -
+                              member_pairs_.begin());
   member_version_ = set.version;
   member_list_build_ = list.build_count();
   member_layout_ = particles.layout_version();
@@ -180,6 +219,7 @@ void ContactEffect::remap_history(const ParticleStore& particles, const Neighbor
   pair_state_.assign(pairs, ContactState{});
   active_.assign(pairs, 0);
   pair_constants_.resize(pairs);
+  spread_.resize(pairs);
   constants_ready_.assign(pairs, 0);
   for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
@@ -214,6 +254,9 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
   const auto offsets = list.offsets();
   const auto neighbors = list.neighbors();
   const double dt = context.dt;
+  // dt = 0 (a multi-rate evaluation of the current state): the forces of the contacts as they
+  // are, with no contact formed, broken or advanced (the history is left as it was).
+  const bool advance = dt > 0.0;
   const Material& mat = params_.particles;
   const ContactLaws& laws = params_.laws;
 
@@ -236,13 +279,20 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     }
     const ContactConstants& c = pair_constants_[k];
     if (!in_contact(overlap, active_[k] != 0, c)) {
-      active_[k] = 0;  // the neck broke: the contact and its history end
-      pair_state_[k] = ContactState{};
+      if (advance) {
+        active_[k] = 0;  // the neck broke: the contact and its history end
+        pair_state_[k] = ContactState{};
+      }
       return false;
     }
-    active_[k] = 1;
     const ContactKinematics kin{d / distance, overlap, v[i] - v[j], w[i], w[j], r[i], r[j]};
-    res = evaluate_contact<decltype(model)::value>(c, laws, kin, pair_state_[k], dt);
+    if (advance) {
+      active_[k] = 1;
+      res = evaluate_contact<decltype(model)::value>(c, laws, kin, pair_state_[k], dt);
+    } else {  // the state's force only: a slip would rewrite the spring with these velocities
+      ContactState trial = pair_state_[k];
+      res = evaluate_contact<decltype(model)::value>(c, laws, kin, trial, 0.0);
+    }
     return true;
   };
 
@@ -293,14 +343,18 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     // Multi-rate sub-step: only the pairs with a sub-stepped member, listed once per change of the
     // members or of the list, in contiguous ranges per thread; forces reach the members only (the
     // others hold still).
+    // Under two-level sub-steps the fine group's pairs come first in the list (refresh_member_pairs).
     refresh_member_pairs(*set, list, particles);
-    const std::size_t pairs = member_pairs_.size();
+    const std::size_t first = set->pairs == PairGroup::coarse ? fine_pairs_ : 0;
+    const std::size_t last = set->pairs == PairGroup::fine ? fine_pairs_ : member_pairs_.size();
+    const std::size_t pairs = last - first;
     with_normal_model(laws.normal, [&](auto model) {
       accumulate(thread_count(pairs, parallel_pair_threshold), false, set->members,
                  [&](int t, int nthreads, Vec3* force, Vec3* torque) {
                    std::size_t contacts = 0;
                    ContactResult res;
-                   for (std::size_t q = pairs * t / nthreads, end = pairs * (t + 1) / nthreads; q < end; ++q) {
+                   for (std::size_t q = first + pairs * t / nthreads, end = first + pairs * (t + 1) / nthreads; q < end;
+                        ++q) {
                      const auto [i, k] = member_pairs_[q];
                      const std::uint32_t j = neighbors[k];
                      if (!pair_force(model, i, j, k, res)) continue;
@@ -368,30 +422,34 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     wall_members = set->members;
   }
   const std::size_t wall_loop = set != nullptr ? wall_members.size() : n;
+  const bool grouped = set != nullptr && set->pairs != PairGroup::all && !set->fine.empty();
   for (std::size_t s = 0; s < wall_loop; ++s) {
     const std::size_t i = set != nullptr ? wall_members[s] : s;
+    if (grouped && (set->fine[i] != 0) != (set->pairs == PairGroup::fine)) continue;
     for (std::size_t wi = 0; wi < context.walls.size(); ++wi) {
       const WallProximity p = context.walls[wi]->proximity(x[i], context.domain);
       const double overlap = r[i] - p.distance;
       if (overlap < -0.5 * r[i]) continue;  // far from this wall (δ_C is a small fraction of r)
       const std::uint64_t key = id[i] * max_walls + wi;
       auto it = wall_state_.find(key);
+      WallContact forming;  // dt = 0: a contact that would form now, evaluated but not recorded
       if (it == wall_state_.end()) {
         if (overlap < 0.0) continue;  // no contact forms before the surfaces touch
-        it = wall_state_.emplace(key, WallContact{}).first;
+        if (advance) it = wall_state_.emplace(key, WallContact{}).first;
       }
-      WallContact& contact = it->second;
+      WallContact& contact = it != wall_state_.end() ? it->second : forming;
       if (!contact.constants_ready) {  // once per contact: the particle and the wall do not change
         contact.constants = contact_constants(
             combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), laws);
         contact.constants_ready = true;
       }
       if (!in_contact(overlap, true, contact.constants)) {  // the neck broke
-        wall_state_.erase(it);
+        if (advance) wall_state_.erase(it);
         continue;
       }
       const ContactKinematics kin{p.normal, overlap, v[i], w[i], Vec3::Zero(), r[i], 0.0};
-      const ContactResult res = evaluate_contact(contact.constants, laws, kin, contact.state, dt);
+      ContactState trial = contact.state;
+      const ContactResult res = evaluate_contact(contact.constants, laws, kin, advance ? contact.state : trial, dt);
       sink.force[i] += res.force;
       sink.torque[i] += res.torque_i;
     }

@@ -42,10 +42,13 @@ Effect& EffectScheduler::add(std::unique_ptr<Effect> effect, ParticleStore& part
   const int period = effect->refresh_period();
   if (period < 1)
     throw_out_of_range(effect->name(), "refresh_period", period, "an integer >= 1");
+  const double displacement = effect->refresh_displacement();
+  if (!(displacement >= 0.0) || !std::isfinite(displacement))
+    throw_out_of_range(effect->name(), "refresh_displacement", displacement, ">= 0 m (0: refresh by period)");
   particles.enable(effect->required_fields());
   effect->bind(particles, domain);
   const std::size_t timer = timers.add(effect->name());
-  slots_.push_back({std::move(effect), timer, period, {}, {}, ~std::uint64_t{0}});
+  slots_.push_back({std::move(effect), timer, period, displacement, {}, {}, {}, ~std::uint64_t{0}});
   return *slots_.back().effect;
 }
 
@@ -67,25 +70,35 @@ bool EffectScheduler::has_rate(EffectRate rate) const {
   return std::any_of(slots_.begin(), slots_.end(), [&](const Slot& s) { return s.effect->rate() == rate; });
 }
 
+bool EffectScheduler::due(const Slot& slot, const StepContext& context, const ParticleStore& particles) {
+  if (slot.cached_layout != particles.layout_version()) return true;
+  if (slot.displacement == 0.0) return context.step % std::uint64_t(slot.period) == 0;
+  const auto x = particles.position();
+  const double d2 = slot.displacement * slot.displacement;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (context.domain.displacement(x[i], slot.cached_position[i]).squaredNorm() > d2) return true;
+  return false;
+}
+
 void EffectScheduler::add_slot(Slot& slot, const StepContext& context, const ParticleStore& particles,
                                ForceSink sink, TimerTable& timers) {
   ScopedTimer timer(timers, slot.timer);
   const std::string& who = slot.effect->name();
-  if (slot.period == 1) {
+  if (slot.period == 1 && slot.displacement == 0.0) {
     slot.effect->add_forces(context, particles, sink);
     check_finite(sink, particles, who);
     return;
   }
   const std::size_t n = particles.size();
   const bool torque = !sink.torque.empty();
-  const bool due = context.step % std::uint64_t(slot.period) == 0 || slot.cached_layout != particles.layout_version();
-  if (due) {
+  if (due(slot, context, particles)) {
     slot.cached_force.assign(n, Vec3::Zero());
     slot.cached_torque.assign(torque ? n : 0, Vec3::Zero());
     ForceSink cache{slot.cached_force, slot.cached_torque};
     slot.effect->add_forces(context, particles, cache);
     check_finite(cache, particles, who);
     slot.cached_layout = particles.layout_version();
+    if (slot.displacement > 0.0) slot.cached_position.assign(particles.position().begin(), particles.position().end());
   }
   for (std::size_t i = 0; i < n; ++i) sink.force[i] += slot.cached_force[i];
   if (torque)
@@ -111,7 +124,12 @@ void EffectScheduler::save(BinaryWriter& out) const {
     out.write_tag(s.effect->name());
     out.write_array(std::span<const Vec3>(s.cached_force));
     out.write_array(std::span<const Vec3>(s.cached_torque));
-    out.write(s.cached_layout != ~std::uint64_t{0});
+    // 0: no cache; 1: a cache; 2: a cache and, for refresh on motion, the positions it was
+    // evaluated at (one byte, as the bool that checkpoints before refresh on motion held).
+    const bool cached = s.cached_layout != ~std::uint64_t{0};
+    const bool positions = cached && s.displacement > 0.0;
+    out.write<std::uint8_t>(positions ? 2 : cached ? 1 : 0);
+    if (positions) out.write_array(std::span<const Vec3>(s.cached_position));
     s.effect->save_state(out);
   }
 }
@@ -126,7 +144,15 @@ void EffectScheduler::load(BinaryReader& in, const ParticleStore& particles) {
     in.expect_tag(s.effect->name());
     in.read_array(s.cached_force);
     in.read_array(s.cached_torque);
-    const bool valid = in.read<bool>();
+    const auto cache = in.read<std::uint8_t>();
+    if (cache > 2) throw Error(fmt::format("EffectScheduler::load: effect '{}': bad cache tag {}", s.effect->name(), cache));
+    s.cached_position.clear();
+    if (cache == 2) in.read_array(s.cached_position);
+    // A cache without its positions (refreshed by period when written) is refreshed at the next step.
+    const bool valid = cache == 1 ? s.displacement == 0.0 : cache == 2;
+    if (cache == 2 && s.cached_position.size() != particles.size())
+      throw Error(fmt::format("EffectScheduler::load: effect '{}' cached {} positions for {} particles",
+                              s.effect->name(), s.cached_position.size(), particles.size()));
     s.cached_layout = valid ? particles.layout_version() : ~std::uint64_t{0};
     s.effect->load_state(in);
   }

@@ -37,13 +37,17 @@ void Simulation::compute_slow_forces(double t, std::uint64_t step) {
 }
 
 void Simulation::compute_fast_forces(const CollisionSet& set, double t, std::uint64_t step, double dt) {
-  auto F = particles_.collision_force();
-  auto M = particles_.collision_torque();
-  for (std::uint32_t i : set.members) F[i] = M[i] = Vec3::Zero();
+  compute_fast_forces(set, t, step, dt, {particles_.collision_force(), particles_.collision_torque()});
+}
+
+void Simulation::compute_fast_forces(const CollisionSet& set, double t, std::uint64_t step, double dt,
+                                     ForceSink sink) {
+  for (std::uint32_t i : set.members) sink.force[i] = sink.torque[i] = Vec3::Zero();
   if (set.members.empty()) return;
   const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, t, dt, step, &set};
   const bool torque = particles_.has(OptionalField::torque);
-  effects_.add_forces(EffectRate::collision, context, particles_, {F, torque ? M : std::span<Vec3>{}}, timers_);
+  effects_.add_forces(EffectRate::collision, context, particles_, {sink.force, torque ? sink.torque : std::span<Vec3>{}},
+                      timers_);
 }
 
 void Simulation::rest_calm_particles() {
@@ -188,7 +192,7 @@ void Simulation::classify() {
     }
   }
   stats_.colliding = members_.size();
-  member_version_ += 2;  // the joined set below takes the odd version
+  member_version_ += 3;  // the joined set below takes + 1, a two-level step's groups + 2
 }
 
 void Simulation::evaluate_joined_contacts(double t, std::uint64_t step) {
@@ -215,19 +219,123 @@ void Simulation::kick_free(double h) {
 }
 
 void Simulation::kick_colliding(double h) {
+  kick_members(h, particles_.collision_force(), particles_.collision_torque(), true);
+}
+
+void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<const Vec3> Mc, bool held) {
   auto v = particles_.velocity();
   auto w = particles_.angular_velocity();
   const auto m = particles_.mass();
   const auto I = particles_.inertia();
   const auto F = particles_.force();
   const auto M = particles_.torque();
-  const auto Fc = particles_.collision_force();
-  const auto Mc = particles_.collision_torque();
   const bool torque = particles_.has(OptionalField::torque);
   for (std::uint32_t i : members_) {
-    v[i] += (h / m[i]) * (Fc[i] + F[i]);
-    if (torque) w[i] += (h / I[i]) * (Mc[i] + M[i]);
+    v[i] += (h / m[i]) * (held ? Vec3(Fc[i] + F[i]) : Fc[i]);
+    if (torque) w[i] += (h / I[i]) * (held ? Vec3(Mc[i] + M[i]) : Mc[i]);
   }
+}
+
+Simulation::SubstepPlan Simulation::plan_substeps(double dt) {
+  SubstepPlan plan{substeps_, 1, 0};
+  if (!params_.multi_rate.adaptive_collision_step || members_.empty()) return plan;
+  ScopedTimer timer(timers_, timer_classify_);
+  const CollisionSet set{members_, member_, member_version_};
+  const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, time_, dt, step_, &set};
+  need_.resize(particles_.size());
+  for (std::uint32_t i : members_) need_[i] = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < effects_.size(); ++e)
+    if (effects_[e].rate() == EffectRate::collision) effects_[e].limit_collision_steps(context, particles_, need_);
+  double shortest = std::numeric_limits<double>::infinity();
+  for (std::uint32_t i : members_) shortest = std::min(shortest, need_[i]);
+  if (!std::isfinite(shortest)) return plan;
+  // One level: n_c sub-steps resolve the neediest member.
+  const int one_level = static_cast<int>(std::clamp(std::ceil(dt / shortest - 1e-9), 1.0, double(substeps_)));
+  plan.coarse = one_level;
+  if (!params_.multi_rate.two_level_substeps || one_level < 2 || members_.size() < 2) return plan;
+  // Two levels: n = 2, 4, 8, ... fine sub-steps per coarse one, m = ⌈n_c / n⌉ coarse ones; the
+  // fine group is who needs less than H = Δt_p / m. Cost in pair evaluations (each pair is
+  // shared by two members in the coarse pass, held by its fine member in the fine pass).
+  const double members = double(members_.size());
+  double best = double(one_level) * members;
+  for (int n = 2; n <= one_level; n *= 2) {
+    const int m = (one_level + n - 1) / n;
+    const double coarse_step = dt / m;
+    std::size_t fine = 0;
+    for (std::uint32_t i : members_) fine += need_[i] < coarse_step;
+    const double cost = m * members + 2.0 * m * n * double(fine);
+    if (cost < best && fine < members_.size()) {
+      best = cost;
+      plan = {m, n, fine};
+    }
+  }
+  return plan;
+}
+
+void Simulation::substep_one_level(double dt, int substeps, const CollisionSet& set) {
+  const double dc = dt / substeps;
+  for (int s = 0; s < substeps; ++s) {
+    {
+      ScopedTimer timer(timers_, timer_integrate_);
+      kick_colliding(0.5 * dc);
+      for (std::uint32_t i : members_) drift_one(particles_, domain_, i, dc);
+    }
+    compute_fast_forces(set, time_ + (s + 1) * dc, step_ + 1, dc);
+    ScopedTimer timer(timers_, timer_integrate_);
+    kick_colliding(0.5 * dc);
+  }
+  stats_.collision_substeps += std::uint64_t(members_.size()) * std::uint64_t(substeps);
+  stats_.substeps += std::uint64_t(substeps);
+  stats_.coarse_substeps += std::uint64_t(substeps);
+}
+
+void Simulation::substep_two_levels(double dt, const SubstepPlan& plan) {
+  const int m = plan.coarse, n = plan.fine_per_coarse;
+  const double H = dt / m, h = H / n;
+  const std::size_t count = particles_.size();
+  fine_.assign(count, 0);
+  for (std::uint32_t i : members_) fine_[i] = need_[i] < H;
+  const CollisionSet fine{members_, member_, member_version_ + 2, fine_, PairGroup::fine};
+  const CollisionSet coarse{members_, member_, member_version_ + 2, fine_, PairGroup::coarse};
+  coarse_force_.resize(count);
+  coarse_torque_.resize(count);
+  const ForceSink coarse_sink{coarse_force_, coarse_torque_};
+  const auto Ff = particles_.collision_force();
+  const auto Mf = particles_.collision_torque();
+  // The contact forces at the step's start, split by group (dt = 0: no history advances).
+  compute_fast_forces(fine, time_, step_, 0.0);
+  compute_fast_forces(coarse, time_, step_, 0.0, coarse_sink);
+  for (int c = 0; c < m; ++c) {
+    {
+      ScopedTimer timer(timers_, timer_integrate_);
+      kick_members(0.5 * H, coarse_force_, coarse_torque_, true);  // the coarse pairs and the held slow forces
+    }
+    for (int f = 0; f < n; ++f) {
+      {
+        ScopedTimer timer(timers_, timer_integrate_);
+        kick_members(0.5 * h, Ff, Mf, false);
+        for (std::uint32_t i : members_) drift_one(particles_, domain_, i, h);
+      }
+      compute_fast_forces(fine, time_ + (c * n + f + 1) * h, step_ + 1, h);
+      ScopedTimer timer(timers_, timer_integrate_);
+      kick_members(0.5 * h, Ff, Mf, false);
+    }
+    compute_fast_forces(coarse, time_ + (c + 1) * H, step_ + 1, H, coarse_sink);
+    ScopedTimer timer(timers_, timer_integrate_);
+    kick_members(0.5 * H, coarse_force_, coarse_torque_, true);
+  }
+  // The whole contact force, for the rest test and the next step's first half-kick.
+  auto Fc = particles_.collision_force();
+  auto Mc = particles_.collision_torque();
+  for (std::uint32_t i : members_) {
+    Fc[i] += coarse_force_[i];
+    Mc[i] += coarse_torque_[i];
+  }
+  stats_.collision_substeps += std::uint64_t(members_.size()) * std::uint64_t(m) +
+                               std::uint64_t(plan.fine_group) * std::uint64_t(m) * std::uint64_t(n);
+  stats_.substeps += std::uint64_t(m) * std::uint64_t(n);
+  stats_.coarse_substeps += std::uint64_t(m);
+  ++stats_.two_level_steps;
 }
 
 void Simulation::step_multi_rate() {
@@ -241,19 +349,8 @@ void Simulation::step_multi_rate() {
     forces_current_ = true;
   }
   const CollisionSet set{members_, member_, member_version_};
-  // The sub-step of this particle step: the fixed Δt_c, or what the colliding pairs' speeds need.
-  int substeps = substeps_;
-  if (params_.multi_rate.adaptive_collision_step && !members_.empty()) {
-    ScopedTimer timer(timers_, timer_classify_);
-    const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, time_, dt, step_, &set};
-    double needed = std::numeric_limits<double>::infinity();
-    for (std::size_t e = 0; e < effects_.size(); ++e)
-      if (effects_[e].rate() == EffectRate::collision)
-        if (auto h = effects_[e].collision_step(context, particles_)) needed = std::min(needed, *h);
-    if (std::isfinite(needed))
-      substeps = static_cast<int>(std::clamp(std::ceil(dt / needed - 1e-9), 1.0, double(substeps_)));
-  }
-  const double dc = dt / substeps;
+  // The sub-steps of this particle step: the fixed Δt_c, or what the colliding pairs' speeds need.
+  const SubstepPlan plan = plan_substeps(dt);
   {
     // Free particles: the first half-kick under the slow forces and the drift of a whole Δt_p.
     ScopedTimer timer(timers_, timer_integrate_);
@@ -262,20 +359,10 @@ void Simulation::step_multi_rate() {
     for (std::size_t i = 0; i < particles_.size(); ++i)
       if (!(flags[i] & (flag_at_rest | flag_collision_step))) drift_one(particles_, domain_, i, dt);
   }
-  // Colliding particles: velocity-Verlet sub-steps of Δt_c under contact + held slow forces.
-  for (int s = 0; s < substeps; ++s) {
-    {
-      ScopedTimer timer(timers_, timer_integrate_);
-      kick_colliding(0.5 * dc);
-      for (std::uint32_t i : members_) drift_one(particles_, domain_, i, dc);
-    }
-    compute_fast_forces(set, time_ + (s + 1) * dc, step_ + 1, dc);
-    ScopedTimer timer(timers_, timer_integrate_);
-    kick_colliding(0.5 * dc);
-  }
-  stats_.collision_substeps += std::uint64_t(members_.size()) * std::uint64_t(substeps);
+  // Colliding particles: velocity-Verlet sub-steps under contact + held slow forces.
   if (!members_.empty()) {
-    stats_.substeps += std::uint64_t(substeps);
+    if (plan.fine_group > 0) substep_two_levels(dt, plan);
+    else substep_one_level(dt, plan.coarse, set);
     ++stats_.steps_with_collisions;
   }
   require_finite_state();

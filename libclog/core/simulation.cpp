@@ -237,7 +237,7 @@ void Simulation::load(BinaryReader& in) {
         member_[i] = 1;
         members_.push_back(static_cast<std::uint32_t>(i));
       }
-    member_version_ += 2;
+    member_version_ += 3;
   }
 }
 

@@ -8,16 +8,17 @@
 
 namespace clog::electrostatics {
 
-CoulombEffect::CoulombEffect(std::unique_ptr<FieldSolver> solver, int refresh_period)
-    : solver_(std::move(solver)), refresh_period_(refresh_period) {
+CoulombEffect::CoulombEffect(std::unique_ptr<FieldSolver> solver, int refresh_period, double refresh_displacement)
+    : solver_(std::move(solver)), refresh_period_(refresh_period), refresh_displacement_(refresh_displacement) {
   if (!solver_) throw Error("CoulombEffect: null solver");
   if (refresh_period < 1)
     throw_out_of_range("CoulombEffect", "refresh_period", refresh_period, "an integer >= 1");
+  require_non_negative("CoulombEffect", "refresh_displacement", refresh_displacement);
   cake_ = dynamic_cast<StaticCakeField*>(solver_.get());
 }
 
-CoulombEffect::CoulombEffect(const FieldMethodParams& method, int refresh_period)
-    : CoulombEffect(make_field_solver(method), refresh_period) {}
+CoulombEffect::CoulombEffect(const FieldMethodParams& method, int refresh_period, double refresh_displacement)
+    : CoulombEffect(make_field_solver(method), refresh_period, refresh_displacement) {}
 
 void CoulombEffect::bind(const ParticleStore&, const Domain& domain) {
   const FieldBoundaries b = solver_->boundaries();

@@ -38,6 +38,7 @@ struct Scheme {
   bool multi_rate;
   bool resting;
   bool adaptive = false;  // the sub-step from the pairs' speeds (MultiRateParams::adaptive_collision_step)
+  bool two_level = false;  // with it, impacts apart from settled contacts (MultiRateParams::two_level_substeps)
 };
 
 // Δt_c from the contact's own stable step; Δt_p = 200 Δt_c under multi-rate stepping.
@@ -47,7 +48,7 @@ SimulationParams params_for(const ContactEffect& probe, Scheme scheme, double re
   if (scheme.multi_rate) {
     p.time_step = 200 * dc;
     p.multi_rate = {.enabled = true, .collision_step = dc, .adaptive_collision_step = scheme.adaptive,
-                    .resting = scheme.resting, .rest_speed = 1e-5, .rest_force = rest_force};
+                    .two_level_substeps = scheme.two_level, .resting = scheme.resting, .rest_speed = 1e-5, .rest_force = rest_force};
   }
   return p;
 }
@@ -314,4 +315,97 @@ TEST_CASE("the adaptive sub-step of a contact rolling at a steady overlap follow
                  << final_offset[1].transpose() << " (adaptive, " << substeps[1] << ")");
   CHECK((final_offset[1] - final_offset[0]).norm() <= 1e-3 * final_offset[0].norm());
   CHECK(substeps[1] * 3 < substeps[0]);  // measured: 230 against 46 000 (the full speed, 1 m/s, gave the fixed step)
+}
+
+namespace {
+
+// A periodic layer of 8 × 8 adhered spheres, settled (on a plane wall, or floating), struck at
+// 1 m/s from above at one sphere. Scheme 0: the fixed step Δt_c; 1: one adaptive level; 2: two levels.
+struct LayerImpact {
+  std::vector<Vec3> before, after;  // the layer's positions before the impact and at the end, by id
+  Vec3 momentum = Vec3::Zero();     // Σ m v at the end
+  std::uint64_t evaluated = 0, two_level_steps = 0;  // particle sub-steps evaluated in the impact
+};
+LayerImpact layer_impact(int scheme, double oscillation_steps, bool wall) {
+  const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 1.0,
+                         .oscillation_steps = oscillation_steps};
+  const ContactEffect probe(cp);
+  constexpr int side = 8;
+  const double spacing = 2 * rp * (1 - 1e-3), half = 0.5 * side * spacing;
+  Simulation sim(Domain(Vec3(-half, -half, 0), Vec3(half, half, 20e-6), {true, true, false}),
+                 params_for(probe, {true, false, scheme > 0, scheme == 2}, 0.0));
+  if (wall) sim.add_wall(std::make_unique<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1)));
+  sim.add_effect<ContactEffect>(cp);
+  for (int a = 0; a < side; ++a)
+    for (int b = 0; b < side; ++b)
+      sim.add_particle({.position = Vec3((a - 0.5 * (side - 1)) * spacing, (b - 0.5 * (side - 1)) * spacing,
+                                         rp * (1 - 1e-3)),
+                        .radius = rp, .density = rho});
+  LayerImpact out;
+  auto layer = [&] {
+    std::vector<Vec3> x(side * side);
+    for (std::size_t i = 0; i < x.size(); ++i) x[sim.particles().id()[i]] = sim.particles().position()[i];
+    return x;
+  };
+  sim.run_until(1e-5);  // the layer settles
+  out.before = layer();
+  sim.add_particle({.position = Vec3(-0.5 * spacing, -0.5 * spacing, 4 * rp), .velocity = Vec3(0, 0, -1.0),
+                    .radius = rp, .density = rho});
+  const std::uint64_t before = sim.multi_rate_stats().collision_substeps;
+  sim.run_until(1.8e-5);  // 2 r_p of approach, the impact, the rebound and the layer at rest again
+  out.after = layer();
+  out.evaluated = sim.multi_rate_stats().collision_substeps - before;
+  out.two_level_steps = sim.multi_rate_stats().two_level_steps;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) out.momentum += sim.particles().mass()[i] * sim.particles().velocity()[i];
+  CHECK(sim.multi_rate_stats().missed_contacts == 0);
+  return out;
+}
+
+double largest_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("two-level sub-steps conserve momentum exactly: each pair acts on both members at its own rate") {
+  // r-RESPA with pair forces: a pair's force reaches both its members at the same kicks, fine or
+  // coarse, so Σ m v is conserved to round-off, as in one level. A floating layer (no wall) struck
+  // at 1 m/s: the total momentum stays the impactor's, m × 1 m/s, to 1e-12.
+  const LayerImpact two = layer_impact(2, 20.0, false);
+  const double m = 4.0 / 3.0 * pi * rp * rp * rp * rho;
+  INFO("momentum " << two.momentum.transpose() << " kg m/s against (0, 0, " << -m << "); " << two.two_level_steps
+                   << " particle steps in two levels");
+  REQUIRE(two.two_level_steps > 0);
+  CHECK((two.momentum - Vec3(0, 0, -m)).norm() < 1e-12 * m);
+}
+
+TEST_CASE("two-level sub-steps converge to the resolved impact on a settled layer as the coarse step shrinks") {
+  // The layer's pairs away from the impact take the coarse sub-step, which resolves their own
+  // oscillation (oscillation_steps per period) but not the pulse the impact sends through them:
+  // the layer's final rearrangement (~2e-3 r_p) differs from the fixed step's by about itself at
+  // 20 steps per period (the default; measured 3.4e-3 r_p), and the difference falls as the
+  // coarse step shrinks, roughly as its square (1.4e-3, 4.4e-4, 8.7e-5 r_p at 40, 80, 160). One
+  // level, which sub-steps the whole layer at the impact's step, is within 4e-6 r_p. Checked:
+  // at 80 steps per period under a quarter of the rearrangement, and at least 4 times closer
+  // than at 20; fewer particle sub-steps evaluated than one level at either.
+  const LayerImpact fixed = layer_impact(0, 20.0, true);
+  const double rearrangement = largest_difference(fixed.after, fixed.before);
+  double deviation[2];
+  int k = 0;
+  for (double oscillation_steps : {20.0, 80.0}) {
+    const LayerImpact one = layer_impact(1, oscillation_steps, true), two = layer_impact(2, oscillation_steps, true);
+    deviation[k++] = largest_difference(two.after, fixed.after);
+    INFO(oscillation_steps << " sub-steps per oscillation: layer rearranged by " << rearrangement / rp
+                           << " r_p; two levels differ from the fixed step by " << deviation[k - 1] / rp
+                           << " r_p, one level by " << largest_difference(one.after, fixed.after) / rp
+                           << " r_p; particle sub-steps evaluated " << two.evaluated << " (two levels) against "
+                           << one.evaluated << " (one level), " << two.two_level_steps << " steps in two levels");
+    CHECK(largest_difference(one.after, fixed.after) < 1e-5 * rp);
+    CHECK(two.two_level_steps > 0);
+    CHECK(two.evaluated < one.evaluated);
+  }
+  CHECK(deviation[1] < 0.25 * rearrangement);
+  CHECK(deviation[1] * 4 < deviation[0]);
 }

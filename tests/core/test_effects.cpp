@@ -12,9 +12,10 @@ namespace {
 // Counts its evaluations and pushes every particle with a constant force.
 class CountingPush final : public Effect {
  public:
-  CountingPush(int period, Vec3 f) : period_(period), f_(f) {}
+  CountingPush(int period, Vec3 f, double displacement = 0.0) : period_(period), f_(f), displacement_(displacement) {}
   std::string name() const override { return "counting push"; }
   int refresh_period() const override { return period_; }
+  double refresh_displacement() const override { return displacement_; }
   void add_forces(const StepContext&, const ParticleStore& p, ForceSink sink) override {
     ++calls;
     for (std::size_t i = 0; i < p.size(); ++i) sink.force[i] += f_;
@@ -24,6 +25,7 @@ class CountingPush final : public Effect {
  private:
   int period_;
   Vec3 f_;
+  double displacement_;
 };
 
 // Produces NaN on the particle with a given id.
@@ -64,6 +66,20 @@ TEST_CASE("a slow effect is evaluated every k-th step and its force reused in be
   // The cached force acts every step: v = F t / m exactly as if evaluated every step.
   const double m = sim.particles().mass()[0];
   CHECK(sim.particles().velocity()[0][0] == Catch::Detail::Approx(1e-6 * steps * 1e-3 / m).epsilon(1e-12));
+}
+
+TEST_CASE("an effect refreshed on motion is evaluated when a particle has moved farther than its distance") {
+  // One of three particles drifts at 0.1 m/s (1e-4 m per step of 1e-3 s) across the periodic
+  // seam; with d = 3.5e-4 m the effect is due once it has moved 4e-4 m: at steps 0, 4, 8, ...
+  // (the minimum image: crossing the seam is not a jump of the box length). The push, 1e-15 N
+  // on 4.2 mg, changes the drift by 1e-12 of itself.
+  auto sim = small_scene(3);
+  auto& slow = sim.add_effect<CountingPush>(1, Vec3(1e-15, 0, 0), 3.5e-4);
+  sim.particles().position()[2][0] = 1.0 - 5e-4;  // crosses x = 1 after 5 steps
+  sim.particles().velocity()[2] = Vec3(0.1, 0, 0);
+  for (int s = 0; s < 20; ++s) sim.step();
+  CHECK(slow.calls == 6);  // steps 0, 4, 8, 12, 16, 20
+  CHECK_THROWS_WITH(sim.add_effect<CountingPush>(1, Vec3::Zero(), -1.0), Catch::Contains("refresh_displacement"));
 }
 
 TEST_CASE("only registered effects appear in the timing table") {

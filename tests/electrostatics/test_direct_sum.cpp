@@ -116,6 +116,28 @@ TEST_CASE("two like charges fly apart as the energy balance says") {
   CHECK(effect.name() == "coulomb (direct sum)");
 }
 
+TEST_CASE("refreshed on motion, the flying-apart pair's energy balance errs by at most 2 d / r0") {
+  // As above, with the field refreshed only when a charge has moved d = r0 / 100 since the last
+  // evaluation: the force applied lags the separation by at most 2 d (both charges move), so the
+  // work done exceeds the potential drop by at most ∫ |dF/dr| 2 d dr = 2 d F(r0) = (2 d / r0) of
+  // k q² / r0.
+  const double q = 1e-16, radius = 1e-6, rho = 2500, r0 = 4e-6, d = 0.01 * r0;
+  Simulation sim(Domain(Vec3::Constant(-1e-3), Vec3::Constant(1e-3), {false, false, false}),
+                 {.time_step = 2e-7});
+  sim.add_particle({.position = Vec3(-0.5 * r0, 0, 0), .radius = radius, .density = rho, .charge = q});
+  sim.add_particle({.position = Vec3(0.5 * r0, 0, 0), .radius = radius, .density = rho, .charge = q});
+  sim.add_effect<CoulombEffect>(std::make_unique<DirectSum>(eps), 1, d);
+  sim.run_until(2e-3);
+  const auto& p = sim.particles();
+  const double r = (p.position()[1] - p.position()[0]).norm();
+  const double v = (p.velocity()[1] - p.velocity()[0]).norm();
+  const double kinetic = 0.25 * p.mass()[0] * v * v, drop = k * q * q * (1 / r0 - 1 / r);
+  REQUIRE(r > 10 * r0);
+  INFO("kinetic " << kinetic << " J, potential drop " << drop << " J: relative excess " << kinetic / drop - 1);
+  CHECK(kinetic >= drop * (1 - 1e-4));  // a lagging repulsion only adds work (1e-4: Verlet, above)
+  CHECK(kinetic <= drop + 2 * d / r0 * k * q * q / r0);
+}
+
 TEST_CASE("electrostatics input is validated") {
   CHECK_THROWS_WITH(DirectSum(0.0), Catch::Contains("permittivity = 0"));
   CHECK_THROWS_WITH(CoulombEffect(std::make_unique<DirectSum>(eps), 0), Catch::Contains("refresh_period = 0"));

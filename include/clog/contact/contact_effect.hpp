@@ -22,6 +22,11 @@ struct ContactParams {
   double max_impact_speed = 1.0;
   /// Stable step = collision time / safety_factor (20 resolves a Hertz impact to ~1% in e).
   double safety_factor = 20.0;
+  /// Multi-rate adaptive sub-steps (collision_step): sub-steps per small-oscillation period of an
+  /// adhesive contact (>= 4; velocity Verlet is stable above π). The impact's own time scales keep
+  /// safety_factor; a settled contact, whose normal speed is small, is limited by this alone
+  /// (benchmarks/README.md, "Settled contacts": its price in the scene).
+  double oscillation_steps = 20.0;
 };
 
 /// Contact forces and torques (Effect "contact"). Pairs come from the neighbour list; each active
@@ -38,12 +43,14 @@ class ContactEffect final : public Effect {
   bool needs_neighbors() const override { return true; }
   EffectRate rate() const override { return EffectRate::collision; }
   std::optional<double> stable_time_step(const ParticleStore& particles) const override;
-  /// Multi-rate: the collision time of the pairs (and wall contacts) of the collision set that
-  /// touch or may touch within the particle step, over safety_factor; each at its own speed
+  /// Multi-rate: each member's sub-step is at most that of each of its pairs (and wall contacts)
+  /// that touch or may touch within the particle step: the impact time over safety_factor, the
+  /// oscillation period over oscillation_steps (collision_time's terms); each at its own speed
   /// along the normal if in contact (sliding, rolling and spin at a steady overlap drive neither
   /// the normal contact nor its touch and break), at its whole relative speed if not yet; floored
   /// at 1e-3 max_impact_speed.
-  std::optional<double> collision_step(const StepContext& context, const ParticleStore& particles) override;
+  void limit_collision_steps(const StepContext& context, const ParticleStore& particles,
+                             std::span<double> need) override;
   void add_forces(const StepContext& context, const ParticleStore& particles, ForceSink sink) override;
   void save_state(BinaryWriter& out) const override;
   void load_state(BinaryReader& in) override;
@@ -99,6 +106,8 @@ class ContactEffect final : public Effect {
     std::uint32_t i, k;
   };
   std::vector<MemberPair> member_pairs_;
+  std::size_t fine_pairs_ = 0;
+  std::vector<double> spread_;  // limit_collision_steps: per slot, the shorter need of the pair's members  // two-level sub-steps: member_pairs_[0, fine_pairs_) have a fine member
   std::uint64_t member_version_ = ~std::uint64_t{0}, member_list_build_ = ~std::uint64_t{0},
                 member_layout_ = ~std::uint64_t{0};
   // Multi-rate sub-steps: the members near enough a wall to touch it within the particle step

@@ -20,13 +20,23 @@ class BinaryReader;
 class NeighborList;
 class Wall;
 
+/// Which pairs of a CollisionSet an evaluation covers (two-level sub-steps, multi_rate.hpp).
+enum class PairGroup {
+  all,     ///< every pair (and wall contact) with a member
+  fine,    ///< the pairs with a member of the fine group, and the fine members' wall contacts
+  coarse,  ///< the pairs with a member but none of the fine group, and the other members' wall contacts
+};
+
 /// Multi-rate stepping (clog/core/multi_rate.hpp): the particles sub-stepped at the collision step.
 /// A collision-rate effect evaluated with a CollisionSet adds forces only on its members, and only
 /// from pairs with at least one member; every other particle holds still during the sub-steps.
+/// Under two-level sub-steps each pair belongs to one group, evaluated at that group's sub-step.
 struct CollisionSet {
   std::span<const std::uint32_t> members;  ///< indices of the sub-stepped particles, ascending
   std::span<const std::uint8_t> member;    ///< per particle: 1 if sub-stepped
-  std::uint64_t version = 0;               ///< changes whenever the members change
+  std::uint64_t version = 0;               ///< changes whenever the members or the fine group change
+  std::span<const std::uint8_t> fine = {}; ///< per particle: 1 if in the fine group (empty: none)
+  PairGroup pairs = PairGroup::all;        ///< which pairs this evaluation covers
 };
 
 /// What an effect may read while it evaluates (read-only scene state of the current step).
@@ -76,6 +86,12 @@ class Effect {
   /// Evaluated every k-th particle step; its last result is reused (added again) in between.
   /// Slow long-range forces (Coulomb) use k > 1; the default is every step.
   virtual int refresh_period() const { return 1; }
+  /// Refresh on motion, m (0: off): with d > 0 the effect is evaluated when some particle has
+  /// moved more than d (minimum image) since its last evaluation, or when particles were added,
+  /// removed or re-sorted, instead of every refresh_period() steps; its last result is reused in
+  /// between. For a pair force ∝ 1/r², a source moved by d at distance r changes its field by
+  /// about 2 d / r of itself.
+  virtual double refresh_displacement() const { return 0.0; }
   /// Which step this effect is evaluated at under multi-rate stepping (see EffectRate); an effect
   /// of rate `collision` must honour StepContext::collision_set.
   virtual EffectRate rate() const { return EffectRate::particle; }
@@ -83,10 +99,12 @@ class Effect {
   /// stepping it bounds the step of the effect's rate.
   virtual std::optional<double> stable_time_step(const ParticleStore&) const { return std::nullopt; }
 
-  /// Multi-rate stepping with an adaptive collision step: the largest sub-step that resolves this
-  /// collision-rate effect on context.collision_set at the particles' current speeds (context.dt
-  /// is the particle step). nullopt: no limit beyond MultiRateParams::collision_step.
-  virtual std::optional<double> collision_step(const StepContext&, const ParticleStore&) { return std::nullopt; }
+  /// Multi-rate stepping with an adaptive collision step: lowers need[i], for each member i of
+  /// context.collision_set, to the longest sub-step that resolves this collision-rate effect's
+  /// forces on i at the particles' current speeds (context.dt is the particle step; need holds
+  /// +inf, or another effect's limit, on entry). By default no limit beyond
+  /// MultiRateParams::collision_step.
+  virtual void limit_collision_steps(const StepContext&, const ParticleStore&, std::span<double> /*need*/) {}
 
   /// Called once when the effect is registered: validate against the scene, allocate.
   virtual void bind(const ParticleStore&, const Domain&) {}

@@ -3,6 +3,7 @@
 /// Runs the registered effects, each at its own refresh period, times them and checks their output.
 
 #include <memory>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -21,8 +22,10 @@ class EffectScheduler {
               TimerTable& timers);
 
   /// Zeroes the store's force/torque accumulators and adds every effect's contribution; effects
-  /// with refresh_period() = k > 1 are evaluated when step % k == 0 (or when particles were added
-  /// or removed since) and their cached result is added otherwise.
+  /// with refresh_period() = k > 1 are evaluated when step % k == 0, effects with
+  /// refresh_displacement() = d > 0 when a particle has moved more than d since their last
+  /// evaluation (either: or when particles were added or removed since), and their cached result
+  /// is added otherwise.
   void compute_forces(const StepContext& context, ParticleStore& particles, TimerTable& timers);
   /// Adds the contributions of the effects of one rate into `sink` (not zeroed first), with the
   /// same refresh periods, timing and checks as compute_forces (multi-rate stepping).
@@ -48,10 +51,14 @@ class EffectScheduler {
     std::unique_ptr<Effect> effect;
     std::size_t timer;
     int period;
-    // Cache of a slow effect (period > 1), indexed like the store at the last refresh.
-    std::vector<Vec3> cached_force, cached_torque;
+    double displacement;  // refresh on motion (0: by period)
+    // Cache of a slow effect (period > 1 or displacement > 0), indexed like the store at the last
+    // refresh, and (refresh on motion) the positions it was evaluated at.
+    std::vector<Vec3> cached_force, cached_torque, cached_position;
     std::uint64_t cached_layout = ~std::uint64_t{0};
   };
+  // Whether a cached slot must be evaluated again at this step.
+  static bool due(const Slot& slot, const StepContext& context, const ParticleStore& particles);
   void add_slot(Slot& slot, const StepContext& context, const ParticleStore& particles, ForceSink sink,
                 TimerTable& timers);
   std::vector<Slot> slots_;

@@ -29,10 +29,19 @@
 ///    differs from the recorded load by more than rest_force (or its torque by rest_force · r); or
 ///    (c) the periodic check: every check_every particle steps, staggered by id, so that a load
 ///    that creeps below the tolerance is still followed (the cake's compression by the flow).
-///  - *Sub-step*: with adaptive_collision_step, each particle step takes n_c = ⌈Δt_p / Δt⌉ sub-steps
-///    (at most Δt_p / collision_step), Δt the shortest Effect::collision_step of the collision-rate
-///    effects on the colliding set: a settled cluster is sub-stepped at its oscillation period, an
-///    impact at its own speed rather than at the fastest the scene could produce.
+///  - *Sub-step*: with adaptive_collision_step, each colliding particle i needs a sub-step Δt_i
+///    (Effect::limit_collision_steps: a settled contact its oscillation period, an impact its own
+///    speed rather than the fastest the scene could produce), and the particle step takes
+///    n_c = ⌈Δt_p / min Δt_i⌉ sub-steps (at most Δt_p / collision_step).
+///  - *Two levels* (two_level_substeps): when a few particles need a much shorter sub-step than the
+///    rest (an impact on a settled cake), the step is split as in r-RESPA (Tuckerman, Berne &
+///    Martyna, J. Chem. Phys. 97, 1990 (1992)): m coarse sub-steps H = Δt_p / m, each of n fine
+///    sub-steps h = H / n (m n ≥ n_c). The fine group, the particles with Δt_i < H, and every pair
+///    and wall contact they take part in, are evaluated at every h; the pairs among the others at
+///    every H, their force applied as half-kicks of H/2 around the n fine steps. Every colliding
+///    particle drifts at h. n = 2, 4, 8, ... is chosen to minimise the pair evaluations,
+///    m (number of colliding particles) + 2 m n (number in the fine group), against n_c × the
+///    number of colliding particles in one level.
 ///  - *Missed contact*: a free particle found overlapping something at the end of a step means the
 ///    reach was too short; it is counted in MultiRateStats::missed_contacts (tests assert none).
 
@@ -50,6 +59,14 @@ struct MultiRateParams {
   /// (Effect::collision_step: for contacts, the collision time at each pair's normal speed), never
   /// shorter than collision_step; false: always collision_step.
   bool adaptive_collision_step = true;
+  /// With adaptive_collision_step: split a particle step into a fine and a coarse sub-step group
+  /// when that evaluates fewer pairs (the file comment's "Two levels"); false: one level. Off by
+  /// default: the coarse pairs resolve their own oscillation but not the pulse an impact sends
+  /// through them (tests/contact/test_multi_rate.cpp, "two-level sub-steps converge ...": the
+  /// rearrangement of a struck layer is off by about itself at 20 sub-steps per oscillation, and
+  /// converges as the coarse step's square); the clogging scene's k/k0 moved by 5e-7 in 2 t̃ for
+  /// 26 % less contact time (benchmarks/README.md, "Collision sub-steps").
+  bool two_level_substeps = false;
   /// Reach of the about-to-touch test: how many steps' travel at the current speeds (>= 1).
   double approach_factor = 2.0;
   /// Absolute part of the reach, m (>= 0; 0 picks 0.02 × the smallest radius at the first step):
@@ -66,8 +83,12 @@ struct MultiRateParams {
 /// What multi-rate stepping did: the last step's population, and totals since the start.
 struct MultiRateStats {
   std::size_t free = 0, colliding = 0, resting = 0;  ///< in the last step
-  std::uint64_t collision_substeps = 0;  ///< Σ over steps of (colliding particles × sub-steps)
-  std::uint64_t substeps = 0;            ///< Σ over steps of the sub-steps taken
+  /// Σ over steps of the particle sub-steps evaluated: colliding particles × sub-steps (one level),
+  /// colliding particles × coarse sub-steps + fine group × fine sub-steps (two levels)
+  std::uint64_t collision_substeps = 0;
+  std::uint64_t substeps = 0;            ///< Σ over steps of the (fine) sub-steps taken
+  std::uint64_t coarse_substeps = 0;     ///< Σ over steps of the coarse sub-steps (one level: the sub-steps)
+  std::uint64_t two_level_steps = 0;     ///< particle steps split into two levels
   std::uint64_t steps_with_collisions = 0;  ///< particle steps that had colliding particles
   std::uint64_t rested = 0;              ///< particles that came to rest
   std::uint64_t woken_struck = 0, woken_load = 0, woken_check = 0;

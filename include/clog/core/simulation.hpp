@@ -116,11 +116,24 @@ class Simulation {
   // their contact forces plus the held slow forces.
   void kick_free(double h);
   void kick_colliding(double h);
+  // v += h F / m (and ω += h M / I) on the colliding particles, from a collision-force buffer,
+  // plus the held slow forces when `held`.
+  void kick_members(double h, std::span<const Vec3> force, std::span<const Vec3> torque, bool held);
+  // Multi-rate: the sub-steps of this particle step from the members' needs (the file comment of
+  // multi_rate.hpp, "Sub-step" and "Two levels"); marks fine_ when it splits into two levels.
+  struct SubstepPlan {
+    int coarse = 1, fine_per_coarse = 1;  // m coarse sub-steps, n fine sub-steps in each
+    std::size_t fine_group = 0;           // particles in the fine group (0: one level)
+  };
+  SubstepPlan plan_substeps(double dt);
+  void substep_one_level(double dt, int substeps, const CollisionSet& set);
+  void substep_two_levels(double dt, const SubstepPlan& plan);
   // Multi-rate: the slow forces of every particle into force()/torque(); the contact forces of the
   // members of `set` into collision_force()/collision_torque() (dt = 0: evaluated without
   // advancing the contact history).
   void compute_slow_forces(double t, std::uint64_t step);
   void compute_fast_forces(const CollisionSet& set, double t, std::uint64_t step, double dt);
+  void compute_fast_forces(const CollisionSet& set, double t, std::uint64_t step, double dt, ForceSink sink);
   // Multi-rate: after the sub-steps, colliding particles that have been calm long enough rest.
   void rest_calm_particles();
   // Multi-rate: wakes resting particles and picks the colliding ones for the next step.
@@ -148,7 +161,10 @@ class Simulation {
   double contact_pad_ = 0.0;
   std::vector<std::uint32_t> members_, joined_;
   std::vector<std::uint8_t> member_, joined_flag_, near_, struck_;
-  std::uint64_t member_version_ = 0;
+  std::uint64_t member_version_ = 0;  // + 0: the members, + 1: those that joined, + 2: the two levels
+  std::vector<double> need_;          // per particle: the sub-step it needs (members only)
+  std::vector<std::uint8_t> fine_;    // per particle: in the fine group of a two-level step
+  std::vector<Vec3> coarse_force_, coarse_torque_;  // two levels: the coarse pairs' contact forces
   MultiRateStats stats_;
   std::size_t timer_classify_ = 0;
   bool reach_warned_ = false;

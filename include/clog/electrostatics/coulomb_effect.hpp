@@ -17,20 +17,23 @@ namespace clog::electrostatics {
 /// q_i E_i to every particle. The charge field of the store is allocated when the effect is
 /// registered; a scene without charges simply does not register it (and so has no solver and no
 /// buffers). The solver's boundary conditions must be the domain's (checked when registered; the
-/// image treatment, ImageTreatment, is the solver's choice). The long-range field changes slowly next to contacts, so `refresh_period` k > 1
-/// evaluates it every k-th step and reuses it in between (the scheduler caches it).
+/// image treatment, ImageTreatment, is the solver's choice). The long-range field changes slowly
+/// next to contacts, so `refresh_period` k > 1 evaluates it every k-th step and reuses it in
+/// between (the scheduler caches it); `refresh_displacement` d > 0 instead evaluates it when some
+/// charge has moved more than d since the last evaluation (Effect::refresh_displacement).
 class CoulombEffect final : public Effect {
  public:
-  CoulombEffect(std::unique_ptr<FieldSolver> solver, int refresh_period = 1);
+  CoulombEffect(std::unique_ptr<FieldSolver> solver, int refresh_period = 1, double refresh_displacement = 0.0);
   /// The solver chosen by make_field_solver (method by name or "auto" from the periodicity and
   /// the expected number of charges; the paper's scene: Periodicity::yz). With
   /// `cache_deposited` (or any StaticCakeField given as the solver) the particles flagged
   /// `flag_deposited` are the static set at every evaluation.
-  explicit CoulombEffect(const FieldMethodParams& method, int refresh_period = 1);
+  explicit CoulombEffect(const FieldMethodParams& method, int refresh_period = 1, double refresh_displacement = 0.0);
 
   std::string name() const override { return "coulomb (" + solver_->name() + ")"; }
   FieldSet required_fields() const override { return OptionalField::charge; }
   int refresh_period() const override { return refresh_period_; }
+  double refresh_displacement() const override { return refresh_displacement_; }
   /// Refuses (clog::Error) a solver whose boundaries() disagree with the domain: other periodic
   /// axes, other periods, another origin where it matters (the image shell), or an open-axis range
   /// (SlabEwald's x range) that does not hold the domain's.
@@ -43,6 +46,7 @@ class CoulombEffect final : public Effect {
  private:
   std::unique_ptr<FieldSolver> solver_;
   int refresh_period_;
+  double refresh_displacement_;
   std::vector<Vec3> field_;  // reused across steps
   StaticCakeField* cake_ = nullptr;       // the solver, when it caches the deposited cake
   std::vector<std::uint8_t> deposited_;  // static flags handed to it, reused
