@@ -189,56 +189,8 @@ Parameters parse(int argc, char** argv, bool& help) {
 }
 
 // -------------------------------------------------------------------------------------------------
-// Step 4 helper: a snapshot for the capture measurements on the run's own state (Sec. III B:
-// "the positions of deposited particles and the flow field are output"): the deposited particles
-// as CSV (x,y,z,r,q; SI) and the gas (velocity, pressure, φ_f), read by clog_capture
-// --deposit ... --gas-state ... (examples/06_capture).
-// -------------------------------------------------------------------------------------------------
-void write_snapshot(const std::string& prefix, const Simulation& sim, const fluid::GasSolver& gas) {
-  const auto& p = sim.particles();
-  std::string csv = "x,y,z,r,q\n";
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.flags()[i] & flag_deposited)
-      csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}\n", p.position()[i][0], p.position()[i][1],
-                         p.position()[i][2], p.radius()[i], p.has(OptionalField::charge) ? p.charge()[i] : 0.0);
-  io::write_file_atomically(prefix + "_deposit.csv", csv);
-  io::write_gas_state(prefix + ".gas", gas);
-}
-
-// -------------------------------------------------------------------------------------------------
-// Step 4 helper: where the extra pressure drop comes from. At Re ≪ 1, by the reciprocal theorem,
-// a force F_i that a particle takes from the gas at x_i raises the pressure drop of a pore fed at
-// the flux U0 A by F_i · v_f(x_i) / (U0 A): the drag counts with the local gas speed over U0, ~3×
-// in the gap, little in the fiber's stagnation zone (the plain force balance, Σ F_x / A, misses
-// the change of the fiber's own drag). The sums, split into the deposit, the particles touching
-// the fiber (rolling over it, not yet held) and the free ones, over ΔP0 are each one's share of
-// k0/k − 1; the rest is the gas's response to the particles' volume (φ_f) and its transient.
-// One drag evaluation per fluid step, by a probe that shares the run's gas (docs/reproduction.md).
-// -------------------------------------------------------------------------------------------------
-struct DragBudget {
-  double deposit = 0, on_fiber = 0, free = 0;  // Σ F_i · v_f(x_i) / (U0 ΔP0 A)
-};
-DragBudget drag_budget(drag::DragEffect& probe, const drag::GasSampler& gas, const Simulation& sim, double dp0,
-                       double U0, std::vector<Vec3>& force) {
-  const auto& p = sim.particles();
-  force.assign(p.size(), Vec3::Zero());
-  probe.add_forces({sim.domain(), nullptr, sim.walls(), sim.time(), sim.time_step(), sim.step_count()}, p,
-                   {force, {}});
-  const double scale = 1.0 / (U0 * dp0 * sim.domain().length()[1] * sim.domain().length()[2]);
-  DragBudget b;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double share = force[i].dot(gas.sample_at(p.position()[i]).velocity) * scale;
-    const bool touching = analysis::touches_a_wall(sim.walls(), sim.domain(), p.position()[i], p.radius()[i]);
-    (p.flags()[i] & flag_deposited ? b.deposit : touching ? b.on_fiber : b.free) += share;
-  }
-  return b;
-}
-
-// -------------------------------------------------------------------------------------------------
-// Step 4 helper: the output folder holds one run. Its identity — every parameter that changes the
-// physics or the numbers, not the end time or the output options — is recorded in run.txt; a
-// folder holding another run is refused unless --overwrite (then its outputs are removed), and a
-// restart must continue the run of its own folder.
+// Step 4 helper: the run's identity, every parameter that changes the physics or the numbers (not
+// the end time or the output options), kept in the output folder's run.txt (io::claim_run_folder).
 // -------------------------------------------------------------------------------------------------
 std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
@@ -258,44 +210,15 @@ std::string run_identity(const Parameters& p) {
                                                        : fmt::format(", coulomb_refresh_distance = {} r_p", p.coulomb_refresh_distance));
 }
 
-void claim_output_folder(const Parameters& p) {
-  namespace fs = std::filesystem;
-  const fs::path folder(p.output), record = folder / "run.txt";
-  const std::string identity = run_identity(p) + "\n";
-  std::string recorded;
-  if (std::ifstream in(record); in) recorded.assign(std::istreambuf_iterator<char>(in), {});
-  const bool has_output = fs::exists(folder / "series.csv") || fs::exists(folder / "final.ckpt");
-  const bool same = !recorded.empty() && recorded == identity;
-  if (!p.restart.empty()) {
-    if (!recorded.empty() && !same)
-      throw Error(fmt::format("--restart: the folder '{}' holds the run '{}'; a restart continues that run with its "
-                              "own parameters (these are '{}')",
-                              p.output, recorded.substr(0, recorded.size() - 1), run_identity(p)));
-  } else if ((has_output || !recorded.empty()) && !same && !p.overwrite) {
-    throw Error(fmt::format("--output: the folder '{}' holds another run ({}); choose another folder, or give "
-                            "--overwrite to replace it",
-                            p.output, recorded.empty() ? "unrecorded" : recorded.substr(0, recorded.size() - 1)));
-  }
-  if (p.restart.empty() && fs::exists(folder)) {  // a new run: the old run's outputs go
-    for (const auto& entry : fs::directory_iterator(folder)) {
-      const std::string name = entry.path().filename().string();
-      const std::string ext = entry.path().extension().string();
-      const bool ours = name == "series.csv" || name == "final.ckpt" || name == "run.txt" ||
-                        (name.starts_with("particles") && (ext == ".vtp" || ext == ".pvd")) ||
-                        (name.starts_with("gas") && (ext == ".vti" || ext == ".pvd")) ||
-                        (name.starts_with("snapshot_ndep_") && (ext == ".csv" || ext == ".gas"));
-      if (ours && entry.is_regular_file()) fs::remove(entry.path());
-    }
-  }
-  fs::create_directories(folder);
-  io::write_file_atomically(record, identity);
-}
-
 int main(int argc, char** argv) try {
   bool help = false;
   const Parameters par = parse(argc, argv, help);
   if (help) return 0;
-  claim_output_folder(par);  // before the first expensive step: a refused folder costs nothing
+  // The folder holds one run: another run's folder is refused before the first expensive step.
+  io::claim_run_folder({.folder = par.output, .identity = run_identity(par), .restart = !par.restart.empty(),
+                        .overwrite = par.overwrite,
+                        .outputs = {"series.csv", "final.ckpt", "particles*.vtp", "particles*.pvd", "gas*.vti",
+                                    "gas*.pvd", "snapshot_ndep_*.csv", "snapshot_ndep_*.gas"}});
   const double rp = par.rp;
 
   // Step 1: the pore and its fiber: one wall, the gas's no-slip obstacle and the particles'
@@ -334,43 +257,33 @@ int main(int argc, char** argv) try {
                              .restitution = par.restitution, .friction = par.friction,
                              .surface_energy = par.surface_energy};
   auto sampler = std::make_shared<coupling::GridGasSampler>(gas);
-  auto contact = std::make_unique<contact::ContactEffect>(
-      contact::ContactParams{.particles = material, .walls = material, .laws = {}, .max_impact_speed = 4 * par.U0,
-                             .oscillation_steps = par.oscillation_steps});
-  auto drag = std::make_unique<drag::DragEffect>(GasProperties{.viscosity = par.mu, .density = par.rho_f}, sampler,
-                                                 drag::make_drag_closure("benyahia"));
-  // The rates (DESIGN.md, "One coupled step"): the collision step Δt_c resolves the JKR contact
-  // (0.9 × its stable step). Single-rate stepping moves every particle at Δt_c; multi-rate
-  // stepping moves free particles at Δt_p = n Δt_c, a twentieth of the drag's relaxation time
-  // (rotational, τ_Ω ≈ 9 μs at r_p = 1 μm) and of the time to travel 0.05 r_p at 4 U0, whichever
-  // is shorter, and sub-steps at Δt_c only the particles that touch or are about to.
-  ParticleStore probe;
-  probe.add({.radius = rp, .density = par.rho_p});
-  const double dt_c = 0.9 * contact->stable_time_step(probe).value();
   const bool multi_rate = par.stepping == "multi-rate";
-  double substeps = 1.0;
-  if (multi_rate) {
-    const double tau = 0.5 * drag->stable_time_step(probe).value();  // the stable step is 2τ
-    substeps = par.particle_step_in_collision > 0
-                   ? par.particle_step_in_collision
-                   : std::max(1.0, std::floor(std::min(0.05 * tau, 0.05 * rp / (4 * par.U0)) / dt_c));
-  }
-  const double dt_p = substeps * dt_c;
-  // The Coulomb field is refreshed every --coulomb-refresh collision steps' worth of time.
-  const int coulomb_period = std::max(1, int(std::lround(par.coulomb_refresh / substeps)));
-  SimulationParams stepping{.time_step = dt_p, .neighbor_skin = 0.5 * rp};
+  SimulationParams stepping{.neighbor_skin = 0.5 * rp};  // the steps are chosen from the effects below
   if (multi_rate) {
     const double stokes_drag = 6 * units::pi * par.mu * rp * par.U0;
-    stepping.multi_rate = {.enabled = true, .collision_step = dt_c,
-                           .adaptive_collision_step = par.adaptive_collision_step,
+    stepping.multi_rate = {.enabled = true, .adaptive_collision_step = par.adaptive_collision_step,
                            .two_level_substeps = par.two_level_substeps,
                            .rest_speed = par.rest_speed_in_U0 * par.U0,
                            .rest_force = par.rest_force_in_stokes * stokes_drag};
   }
   Simulation sim(domain, stepping);
   sim.add_wall(fiber);
-  sim.add_effect(std::move(contact));
-  drag::DragEffect& drag_effect = static_cast<drag::DragEffect&>(sim.add_effect(std::move(drag)));
+  sim.add_effect<contact::ContactEffect>(contact::ContactParams{.particles = material, .walls = material, .laws = {},
+                                                                .max_impact_speed = 4 * par.U0,
+                                                                .oscillation_steps = par.oscillation_steps});
+  auto& drag_effect = sim.add_effect<drag::DragEffect>(GasProperties{.viscosity = par.mu, .density = par.rho_f},
+                                                       sampler, drag::make_drag_closure("benyahia"));
+  // The rates (DESIGN.md, "One coupled step"): the collision step Δt_c resolves the JKR contact
+  // (0.9 × its stable step). Single-rate stepping moves every particle at Δt_c; multi-rate
+  // stepping moves free particles at Δt_p = n Δt_c, a twentieth of the drag's relaxation time
+  // (rotational, τ_Ω ≈ 9 μs at r_p = 1 μm) and of the time to travel 0.05 r_p at 4 U0, whichever
+  // is shorter, and sub-steps at Δt_c only the particles that touch or are about to.
+  const double dt_p = sim.choose_time_steps({.radius = rp, .density = par.rho_p},
+                                            {.travel = 0.05 * rp, .speed = 4 * par.U0,
+                                             .substeps = int(par.particle_step_in_collision)});
+  const double dt_c = sim.collision_step(), substeps = sim.substeps();
+  // The Coulomb field is refreshed every --coulomb-refresh collision steps' worth of time.
+  const int coulomb_period = std::max(1, int(std::lround(par.coulomb_refresh / substeps)));
   if (q != 0.0) {
     electrostatics::FieldMethodParams field{.method = par.coulomb_method, .periodicity = electrostatics::Periodicity::yz,
                                             .images = electrostatics::image_treatment_from_name(par.coulomb_images),
@@ -384,7 +297,7 @@ int main(int argc, char** argv) try {
                  .radius_min = rp, .radius_max = rp, .density = par.rho_p, .charge = q, .seed = par.seed},
                 std::max(1, int(std::lround(50 / substeps))));
   drag::DragEffect drag_probe(drag_effect.gas(), sampler, drag::make_drag_closure(drag_effect.closure().name()),
-                              {.rotational = false});
+                              {.rotational = false});  // the k/k0 budget's drag (analysis/permeability_budget.hpp)
   coupling::CoupledSimulation runner(
       gas, sim, sampler, drag_effect, {.kernel_half_width = par.kernel_in_rp * rp, .two_way = par.two_way},
       {.fluid_step = par.fluid_step_tilde * par.time_unit(), .max_substeps = par.max_substeps});
@@ -402,13 +315,9 @@ int main(int argc, char** argv) try {
   // Step 4: measurements and output. N* counts the particles through the gap between the fiber
   // and its image (the plane of the fiber axis); the pore is clogged at the last such passage
   // after which none passes for --clog-window (docs/reproduction.md, "N* and the clogging instant").
-  std::vector<const Wall*> walls;
-  for (const auto& w : sim.walls()) walls.push_back(w.get());
-  analysis::ConstrictionCounter constriction(axis[0], walls);
-  analysis::ClogMonitor monitor({.permeability_ratio_threshold = 0.0,
-                                 .no_penetration_window = par.clog_window_tilde * par.time_unit()},
-                                par.mu, par.U0, domain.length()[0]);
-  monitor.set_clean_permeability(par.mu * par.U0 * domain.length()[0] / dp0);
+  analysis::PoreClogging measured(sim, {.constriction_x = axis[0], .clean_pressure_drop = dp0, .gas_viscosity = par.mu,
+                                        .inlet_velocity = par.U0, .clog_window = par.clog_window_tilde * par.time_unit(),
+                                        .deposit_speed = 0.01 * par.U0});
   io::ParticleSeriesWriter particle_frames(par.output, "particles");
   io::GasSeriesWriter gas_frames(par.output, "gas");
   io::CsvSeries series(par.output + "/series.csv",
@@ -429,8 +338,7 @@ int main(int argc, char** argv) try {
                               par.restart));
     BinaryReader in(driver_state);
     in.expect_tag("example 08");
-    monitor.load(in);
-    constriction.load(in);
+    measured.load(in);
     next_snapshot = in.read<std::uint64_t>();
   }
   // The state a restart needs beyond the particles and the gas, in the same checkpoint file.
@@ -438,8 +346,7 @@ int main(int argc, char** argv) try {
   auto write_checkpoint = [&] {
     BinaryWriter state;
     state.write_tag("example 08");
-    monitor.save(state);
-    constriction.save(state);
+    measured.save(state);
     state.write<std::uint64_t>(next_snapshot);
     io::write_checkpoint(checkpoint, sim, gas, state.bytes());
   };
@@ -456,19 +363,18 @@ int main(int argc, char** argv) try {
   ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off : ProgressReporter::Mode::automatic);
   const double frame_interval = t_end / par.frames;
   double next_frame = sim.time();
-  analysis::DepositFinder deposit;
-  std::size_t deposited = sim.neighbors() ? deposit.mark(sim.particles(), domain, *sim.neighbors(), sim.walls(), 0.01 * par.U0) : 0;
-  std::uint64_t passed = constriction.update(sim.particles(), domain);
+  measured.observe(sim);
   double dp = gas.pressure_drop(0), last_dt_f = 0.0;
   std::vector<Vec3> probe_force;
   auto record = [&] {
-    const DragBudget b = drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
-    series.add_row({sim.time(), sim.time() / par.time_unit(), monitor.permeability_ratio(), dp, double(deposited),
-                    double(passed), double(sim.outlet().count(axis_x, 1)), double(sim.inlet()->injected_count()),
+    const analysis::DragBudget b = analysis::drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
+    series.add_row({sim.time(), sim.time() / par.time_unit(), measured.monitor().permeability_ratio(), dp,
+                    double(measured.deposited()), double(measured.passed()), double(sim.outlet().count(axis_x, 1)),
+                    double(sim.inlet()->injected_count()),
                     double(sim.particles().size()), last_dt_f, b.deposit, b.on_fiber, b.free});
   };
   if (par.restart.empty()) {
-    monitor.record(sim.time(), dp, passed, deposited);
+    measured.record(sim, dp);
     record();  // the row of t = 0 (a restart has the row of its checkpoint already)
   }
   // Interruptions lose nothing: the series is on disk row by row, a checkpoint is written every
@@ -489,11 +395,11 @@ int main(int argc, char** argv) try {
   auto observe = [&](const coupling::CoupledStepReport& report) {
     last_dt_f = report.fluid_time_step;
     gas_tally.add(report.gas);
-    deposited = deposit.mark(sim.particles(), domain, *sim.neighbors(), sim.walls(), 0.01 * par.U0);
-    passed = constriction.update(sim.particles(), domain);
+    measured.observe(sim);
+    const std::size_t deposited = measured.deposited();
     for (; next_snapshot < par.snapshots.size() && deposited >= std::size_t(par.snapshots[next_snapshot]); ++next_snapshot) {
       const std::string prefix = fmt::format("{}/snapshot_ndep_{}", par.output, par.snapshots[next_snapshot]);
-      write_snapshot(prefix, sim, gas);
+      io::write_deposit_snapshot(prefix, sim, gas);
       if (!par.quiet)
         fmt::print(stderr, "\n  snapshot at N_dep = {} (t~ = {:.2f}): {}_deposit.csv, {}.gas\n", deposited,
                    sim.time() / par.time_unit(), prefix, prefix);
@@ -507,7 +413,7 @@ int main(int argc, char** argv) try {
                               report.gas.momentum[0].converged && report.gas.momentum[1].converged &&
                                   report.gas.momentum[2].converged,
                               report.gas.pressure.converged));
-    monitor.record(sim.time(), dp, passed, deposited);
+    measured.record(sim, dp);
     record();
     progress.update(sim.time(), sim.step_count());
     if (sim.time() >= next_frame - 0.5 * dt_p && sim.time() < t_end - 0.5 * dt_p) write_frames();
@@ -517,7 +423,7 @@ int main(int argc, char** argv) try {
     }
     if (par.stop_at_deposit > 0 && deposited >= std::size_t(par.stop_at_deposit))
       stopped_early = fmt::format("N_dep = {} reached --stop-at-deposit {}", deposited, par.stop_at_deposit);
-    else if (par.stop_when_clogged && monitor.clogged())
+    else if (par.stop_when_clogged && measured.monitor().clogged())
       stopped_early = "clogged (--stop-when-clogged)";
     return stopped_early.empty() && !stop.requested();
   };
@@ -538,57 +444,28 @@ int main(int argc, char** argv) try {
   gas_frames.write(gas, sim.time());
   series.flush();
   write_checkpoint();
-  if (par.explain) {
-    // The k/k0 budget of the final state (docs/reproduction.md, "the k/k0 drop"): the particles'
-    // drag by group; the gas solved to steady state around the frozen particles with their volume
-    // (φ_f) and the last step's drag reaction (what the state means without the gas's transient);
-    // and with their volume but no drag reaction (the part of ΔP the volume alone causes).
-    const DragBudget b = drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
-    const fluid::SteadyReport full = gas.solve_steady(1e-7, 5000);
-    const double dp_full = gas.pressure_drop(0);
-    const std::vector<double> phi_f(gas.gas_fraction().begin(), gas.gas_fraction().end());
-    gas.set_gas_fraction(std::vector<double>(phi_f.size(), 1.0), std::vector<double>(phi_f.size(), 1.0));
-    const fluid::SteadyReport drag_only = gas.solve_steady(1e-7, 5000);
-    const double dp_drag = gas.pressure_drop(0);
-    gas.set_gas_fraction(phi_f, phi_f);
-    for (int d = 0; d < 3; ++d) {
-      std::fill(gas.interphase_momentum()[d].begin(), gas.interphase_momentum()[d].end(), 0.0);
-      std::fill(gas.interphase_coefficient()[d].begin(), gas.interphase_coefficient()[d].end(), 0.0);
-    }
-    const fluid::SteadyReport volume_only = gas.solve_steady(1e-7, 5000);
-    const double dp_volume = gas.pressure_drop(0);
+  const analysis::ClogMonitor& monitor = measured.monitor();
+  if (par.explain) {  // the k/k0 budget of the final state (docs/reproduction.md, "the k/k0 drop")
+    const analysis::DragBudget b = analysis::drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
+    const analysis::SteadyBudget budget = analysis::steady_pressure_budget(gas, dp0);
     fmt::print("  k/k0 budget of the final state: k0/k - 1 = {:.4f}; drag shares: deposit {:.4f}, on the fiber {:.4f}, "
-               "free {:.4f}; steady gas around the frozen particles{}: "
-               "{:.4f}, with their drag reaction alone{}: {:.4f}, with their volume alone{}: {:.4f}\n",
+               "free {:.4f}; steady gas around the frozen particles{}: {:.4f}, with their drag reaction alone: "
+               "{:.4f}, with their volume alone: {:.4f}\n",
                1.0 / monitor.permeability_ratio() - 1.0, b.deposit, b.on_fiber, b.free,
-               full.converged ? "" : " (NOT converged)", dp_full / dp0 - 1.0,
-               drag_only.converged ? "" : " (NOT converged)", dp_drag / dp0 - 1.0,
-               volume_only.converged ? "" : " (NOT converged)", dp_volume / dp0 - 1.0);
+               budget.converged ? "" : " (NOT converged)", budget.full, budget.drag_only, budget.volume_only);
   }
 
   fmt::print("  injected {}, deposited {}, through the gap N* = {}, passed the outlet {}, in the domain {}, "
              "k/k0 = {:.3f}, {}\n",
-             sim.inlet()->injected_count(), deposited, passed, sim.outlet().count(axis_x, 1), sim.particles().size(),
-             monitor.permeability_ratio(),
-             monitor.clogged() ? fmt::format("clogged at t~ = {:.1f} (N* = {}, N_dep = {})",
-                                             *monitor.clog_time() / par.time_unit(),
+             sim.inlet()->injected_count(), measured.deposited(), measured.passed(), sim.outlet().count(axis_x, 1),
+             sim.particles().size(), monitor.permeability_ratio(),
+             monitor.clogged() ? fmt::format("clogged at t~ = {:.1f} (N* = {}, N_dep = {})", *monitor.clog_time() / par.time_unit(),
                                              monitor.penetrated_before_clogging(), monitor.deposited())
                                : fmt::format("not clogged (clogged means: nothing through the gap for {} t~)", par.clog_window_tilde));
   fmt::print("  wrote {} ({} frames), {}, {}, {}\n", particle_frames.collection_path().string(),
              particle_frames.frame_count(), gas_frames.collection_path().string(), series.path().string(), checkpoint);
   fmt::print("  gas: {}\n", gas_tally.describe(par.gas_tolerance));
-  if (multi_rate) {
-    const MultiRateStats& m = sim.multi_rate_stats();
-    fmt::print("  multi-rate stepping: {:.3g} sub-steps ({:.3g} per particle step that had colliding particles; "
-               "{:.3g} coarse ones, {} steps in two levels), {:.3g} colliding particle sub-steps; at the end {} free, "
-               "{} colliding, {} at rest; came to rest {} times, woken {} times (struck {}, load {}, check {}); "
-               "missed contacts {}\n",
-               double(m.substeps), double(m.substeps) / std::max(1.0, double(m.steps_with_collisions)),
-               double(m.coarse_substeps) / std::max(1.0, double(m.steps_with_collisions)), m.two_level_steps,
-               double(m.collision_substeps), m.free, m.colliding, m.resting, m.rested,
-               m.woken_struck + m.woken_load + m.woken_check, m.woken_struck, m.woken_load, m.woken_check,
-               m.missed_contacts);
-  }
+  if (multi_rate) fmt::print("  multi-rate stepping: {}\n", describe(sim.multi_rate_stats()));
   TimerTable table = runner.timers();  // the particle stages, then the gas
   table.merge(gas_timers);
   fmt::print("\nTiming:\n{}", table.format());

@@ -13,5 +13,7 @@
 #include "clog/analysis/electric_field.hpp"
 #include "clog/analysis/fit.hpp"
 #include "clog/analysis/permeability.hpp"
+#include "clog/analysis/permeability_budget.hpp"
+#include "clog/analysis/pore_clogging.hpp"
 #include "clog/analysis/pore_crossing.hpp"
 #include "clog/analysis/voronoi.hpp"

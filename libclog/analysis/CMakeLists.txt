@@ -7,9 +7,11 @@ clog_add_module(analysis
     electric_field.cpp
     fit.cpp
     permeability.cpp
+    permeability_budget.cpp
+    pore_clogging.cpp
     pore_crossing.cpp
     voronoi.cpp
-  PUBLIC_DEPENDS clog::core clog::drag clog::electrostatics
+  PUBLIC_DEPENDS clog::core clog::drag clog::electrostatics clog::fluid
   PRIVATE_DEPENDS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared VoroPP::voropp
                   OpenMP::OpenMP_CXX
   PACKAGES "SUNDIALS 6" VoroPP "OpenMP COMPONENTS CXX")  # ARKODE; cmake/FindVoroPP.cmake

@@ -28,6 +28,17 @@ void drift_one(ParticleStore& p, const Domain& domain, std::size_t i, double h) 
 
 }  // namespace
 
+std::string describe(const MultiRateStats& m) {
+  const double stepped = std::max(1.0, double(m.steps_with_collisions));
+  return fmt::format("{:.3g} sub-steps ({:.3g} per particle step that had colliding particles; {:.3g} coarse ones, {} "
+                     "steps in two levels), {:.3g} colliding particle sub-steps; at the end {} free, {} colliding, {} "
+                     "at rest; came to rest {} times, woken {} times (struck {}, load {}, check {}); missed contacts {}",
+                     double(m.substeps), double(m.substeps) / stepped, double(m.coarse_substeps) / stepped,
+                     m.two_level_steps, double(m.collision_substeps), m.free, m.colliding, m.resting, m.rested,
+                     m.woken_struck + m.woken_load + m.woken_check, m.woken_struck, m.woken_load, m.woken_check,
+                     m.missed_contacts);
+}
+
 void Simulation::compute_slow_forces(double t, std::uint64_t step) {
   std::fill(particles_.force().begin(), particles_.force().end(), Vec3::Zero());
   if (particles_.has(OptionalField::torque))

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "clog/core/error.hpp"
 #include "clog/core/integrator.hpp"
@@ -16,19 +18,14 @@ constexpr std::uint32_t state_version = 1;
 
 Simulation::Simulation(const Domain& domain, const SimulationParams& params)
     : domain_(domain), params_(params) {
-  require_positive("Simulation", "time_step", params.time_step);
+  require_non_negative("Simulation", "time_step", params.time_step);  // 0: choose_time_steps()
   require_non_negative("Simulation", "neighbor_skin", params.neighbor_skin);
   if (params.sort_every_builds < 0)
     throw_out_of_range("Simulation", "sort_every_builds", params.sort_every_builds, ">= 0");
   timer_integrate_ = timers_.add("integrate (velocity Verlet)");
+  if (params.time_step > 0.0) set_time_steps(params.time_step, params.multi_rate.collision_step);
   const MultiRateParams& mr = params.multi_rate;
   if (!mr.enabled) return;
-  require_positive("Simulation multi_rate", "collision_step", mr.collision_step);
-  const double ratio = params.time_step / mr.collision_step;
-  if (!(ratio >= 1.0 - 1e-9) || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio > 1e7)
-    throw_out_of_range("Simulation multi_rate", "time_step / collision_step", ratio,
-                       "a whole number in [1, 1e7] (the particle step is a whole number of collision steps)");
-  substeps_ = static_cast<int>(std::lround(ratio));
   if (!(mr.approach_factor >= 1.0) || !std::isfinite(mr.approach_factor))
     throw_out_of_range("Simulation multi_rate", "approach_factor", mr.approach_factor, ">= 1");
   require_non_negative("Simulation multi_rate", "contact_pad", mr.contact_pad);
@@ -40,6 +37,54 @@ Simulation::Simulation(const Domain& domain, const SimulationParams& params)
   }
   particles_.enable(OptionalField::multi_rate);
   timer_classify_ = timers_.add("multi-rate: rest and reach");
+}
+
+void Simulation::set_time_steps(double time_step, double collision_step) {
+  require_positive("Simulation", "time_step", time_step);
+  params_.time_step = time_step;
+  if (!params_.multi_rate.enabled) return;
+  require_positive("Simulation multi_rate", "collision_step", collision_step);
+  const double ratio = time_step / collision_step;
+  if (!(ratio >= 1.0 - 1e-9) || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio > 1e7)
+    throw_out_of_range("Simulation multi_rate", "time_step / collision_step", ratio,
+                       "a whole number in [1, 1e7] (the particle step is a whole number of collision steps)");
+  params_.multi_rate.collision_step = collision_step;
+  substeps_ = static_cast<int>(std::lround(ratio));
+}
+
+double Simulation::choose_time_steps(const NewParticle& typical, const TimeStepRules& rules) {
+  if (step_ > 0) throw Error("Simulation::choose_time_steps: the run has begun; the steps are chosen before it");
+  require_in_range("Simulation::choose_time_steps", "collision_fraction", rules.collision_fraction, 1e-6, 1.0);
+  require_in_range("Simulation::choose_time_steps", "particle_fraction", rules.particle_fraction, 1e-6, 1.0);
+  require_non_negative("Simulation::choose_time_steps", "travel", rules.travel);
+  require_non_negative("Simulation::choose_time_steps", "speed", rules.speed);
+  if (rules.substeps < 0) throw_out_of_range("Simulation::choose_time_steps", "substeps", rules.substeps, ">= 0");
+  ParticleStore probe;  // one particle like the scene's, for the effects' stable steps
+  probe.add(typical);
+  const auto shortest = [&](auto keep) {
+    double step = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < effects_.size(); ++e)
+      if (keep(effects_[e]))
+        if (auto h = effects_[e].stable_time_step(probe)) step = std::min(step, *h);
+    return step;
+  };
+  const bool any_collision = effects_.has_rate(EffectRate::collision);
+  const double resolved =
+      shortest([&](const Effect& e) { return !any_collision || e.rate() == EffectRate::collision; });
+  if (!std::isfinite(resolved))
+    throw Error("Simulation::choose_time_steps: no registered effect has a stable time step; give "
+                "SimulationParams::time_step instead");
+  const double dt_c = rules.collision_fraction * resolved;
+  if (!multi_rate()) {
+    set_time_steps(dt_c, 0.0);
+    return dt_c;
+  }
+  double limit = rules.particle_fraction * shortest([](const Effect& e) { return e.rate() == EffectRate::particle; });
+  if (rules.travel > 0.0 && rules.speed > 0.0) limit = std::min(limit, rules.travel / rules.speed);
+  const double n = rules.substeps > 0 ? double(rules.substeps)
+                                      : std::isfinite(limit) ? std::clamp(std::floor(limit / dt_c), 1.0, 1e7) : 1.0;
+  set_time_steps(n * dt_c, dt_c);
+  return n * dt_c;
 }
 
 std::uint64_t Simulation::add_particle(const NewParticle& p) {
@@ -134,6 +179,8 @@ void Simulation::require_finite_state() const {
 }
 
 void Simulation::step() {
+  if (!(params_.time_step > 0.0))
+    throw Error("Simulation::step: no time step: give SimulationParams::time_step or call choose_time_steps()");
   if (multi_rate()) return step_multi_rate();
   const double dt = params_.time_step;
   if (step_ % 1000 == 0) check_time_step();

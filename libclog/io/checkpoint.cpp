@@ -195,4 +195,15 @@ void read_gas_state(const std::filesystem::path& path, fluid::GasSolver& gas) {
   std::copy(pressure.begin(), pressure.end(), gas.pressure().begin());
 }
 
+void write_deposit_snapshot(const std::string& prefix, const Simulation& sim, const fluid::GasSolver& gas) {
+  const auto& p = sim.particles();
+  std::string csv = "x,y,z,r,q\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.flags()[i] & flag_deposited)
+      csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}\n", p.position()[i][0], p.position()[i][1],
+                         p.position()[i][2], p.radius()[i], p.has(OptionalField::charge) ? p.charge()[i] : 0.0);
+  write_file_atomically(prefix + "_deposit.csv", csv);
+  write_gas_state(prefix + ".gas", gas);
+}
+
 }  // namespace clog::io

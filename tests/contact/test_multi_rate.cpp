@@ -409,3 +409,48 @@ TEST_CASE("two-level sub-steps converge to the resolved impact on a settled laye
   CHECK(deviation[1] < 0.25 * rearrangement);
   CHECK(deviation[1] * 4 < deviation[0]);
 }
+
+namespace {
+// A particle-rate effect with a given stable step and no force (for choose_time_steps).
+class StableStepOnly final : public Effect {
+ public:
+  explicit StableStepOnly(double step) : step_(step) {}
+  std::string name() const override { return "stable step only"; }
+  std::optional<double> stable_time_step(const ParticleStore&) const override { return step_; }
+  void add_forces(const StepContext&, const ParticleStore&, ForceSink) override {}
+
+ private:
+  double step_;
+};
+}  // namespace
+
+TEST_CASE("the time steps are chosen from the registered effects: contact for Δt_c, the slow ones for Δt_p") {
+  // Δt_c = 0.9 × the contact's stable step (its collision time / safety factor, for the typical
+  // particle); Δt_p the largest whole multiple of Δt_c within 0.025 × the slow effect's stable
+  // step and within travel / speed; single-rate stepping takes Δt_c alone.
+  const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 0.4};
+  const ContactEffect probe(cp);
+  const double stable = probe.collision_time(rp, rho) / probe.params().safety_factor, dt_c = 0.9 * stable;
+  const Domain domain(Vec3::Constant(-1e-5), Vec3::Constant(1e-5), {false, false, false});
+  for (bool mr : {false, true}) {
+    SimulationParams params{.neighbor_skin = 0.5 * rp};
+    if (mr) params.multi_rate = {.enabled = true, .rest_speed = 1e-5, .rest_force = 1e-12};
+    Simulation sim(domain, params);
+    CHECK_THROWS_WITH(sim.choose_time_steps({.radius = rp, .density = rho}), Catch::Contains("no registered effect"));
+    sim.add_effect<ContactEffect>(cp);
+    sim.add_effect<StableStepOnly>(4000 * stable);  // 0.025 × it = 100 stable steps = 111.1 Δt_c
+    sim.add_particle({.position = Vec3::Zero(), .radius = rp, .density = rho});
+    CHECK_THROWS_WITH(sim.step(), Catch::Contains("no time step"));
+    const double dt_p = sim.choose_time_steps({.radius = rp, .density = rho});
+    CHECK(sim.collision_step() == Approx(dt_c).epsilon(1e-15));
+    CHECK(dt_p == Approx(mr ? 111 * dt_c : dt_c).epsilon(1e-15));
+    CHECK(sim.substeps() == (mr ? 111 : 1));
+    if (mr) {  // the travel limit, and an imposed ratio
+      CHECK(sim.choose_time_steps({.radius = rp, .density = rho}, {.travel = 50.5 * dt_c * 0.1, .speed = 0.1}) ==
+            Approx(50 * dt_c).epsilon(1e-12));
+      CHECK(sim.choose_time_steps({.radius = rp, .density = rho}, {.substeps = 7}) == Approx(7 * dt_c).epsilon(1e-15));
+    }
+    sim.step();
+    CHECK_THROWS_WITH(sim.choose_time_steps({.radius = rp, .density = rho}), Catch::Contains("has begun"));
+  }
+}

@@ -73,7 +73,9 @@ TEST_CASE("invalid domain and simulation settings are refused") {
   CHECK_THROWS_WITH(Domain(Vec3::Zero(), Vec3(1, -1, 1), {false, false, false}),
                     Contains("hi.y = -1") && Contains("hi.y > lo.y"));
   const Domain d(Vec3::Zero(), Vec3(1, 1, 1), {false, false, false});
-  CHECK_THROWS_WITH(Simulation(d, {.time_step = 0.0}), Contains("time_step = 0"));
+  CHECK_THROWS_WITH(Simulation(d, {.time_step = -1e-3}), Contains("time_step = -0.001"));
+  Simulation unstepped(d, {.time_step = 0.0});  // 0: chosen later by choose_time_steps()
+  CHECK_THROWS_WITH(unstepped.step(), Contains("no time step") && Contains("choose_time_steps"));
   CHECK_THROWS_WITH(Simulation(d, {.time_step = 1e-3, .neighbor_skin = -1}),
                     Contains("neighbor_skin = -1"));
   CHECK_THROWS_WITH(NeighborList(0.0), Contains("skin = 0"));

@@ -4,5 +4,6 @@ clog_add_test_suite(io
     test_checkpoint.cpp
     test_command_line.cpp
     test_csv_table.cpp
+    test_run_folder.cpp
     test_vtk.cpp
   LIBS clog::io)

@@ -46,6 +46,7 @@
 ///    reach was too short; it is counted in MultiRateStats::missed_contacts (tests assert none).
 
 #include <cstdint>
+#include <string>
 
 namespace clog {
 
@@ -94,5 +95,10 @@ struct MultiRateStats {
   std::uint64_t woken_struck = 0, woken_load = 0, woken_check = 0;
   std::uint64_t missed_contacts = 0;     ///< free particles found overlapping at the end of a step
 };
+
+/// One line for a run's summary: the sub-steps (per particle step that had colliding particles,
+/// coarse ones, steps in two levels), the particle sub-steps evaluated, the last step's population
+/// and the rests and wakes.
+std::string describe(const MultiRateStats& stats);
 
 }  // namespace clog

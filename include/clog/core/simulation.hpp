@@ -29,7 +29,9 @@ enum class TimeStepCheck {
 
 /// Numerical settings of a Simulation.
 struct SimulationParams {
-  double time_step = 0.0;  ///< particle time step Δt_p, s (> 0)
+  /// Particle time step Δt_p, s (> 0); 0: chosen from the effects by Simulation::choose_time_steps
+  /// before the first step (with multi_rate, collision_step is then chosen too).
+  double time_step = 0.0;
   /// Verlet skin of the neighbour list, m; 0 picks 0.2 × the largest radius at the first build.
   double neighbor_skin = 0.0;
   /// Re-sort the store by neighbour cell every k-th neighbour build (0: never). Sorting makes the
@@ -39,6 +41,21 @@ struct SimulationParams {
   TimeStepCheck time_step_check = TimeStepCheck::warn;
   /// Per-particle rates (clog/core/multi_rate.hpp); off by default: every particle at time_step.
   MultiRateParams multi_rate{};
+};
+
+/// How Simulation::choose_time_steps picks the steps from the registered effects' stable steps
+/// (DESIGN.md, "One coupled step").
+struct TimeStepRules {
+  /// Δt_c (single-rate: the one step) = this × the shortest stable step of the collision-rate
+  /// effects (contacts), or of every effect when none has the collision rate.
+  double collision_fraction = 0.9;
+  /// Multi-rate: Δt_p = n Δt_c, n the largest whole number with Δt_p ≤ particle_fraction × the
+  /// shortest stable step of the particle-rate effects (drag: 2 τ_p, so 0.025 is τ_p / 20) and
+  /// Δt_p ≤ travel / speed (the skin travel; each limit where given, n ≥ 1).
+  double particle_fraction = 0.025;
+  double travel = 0.0;  ///< m (0: no travel limit)
+  double speed = 0.0;   ///< m/s, the fastest speed expected
+  int substeps = 0;     ///< n imposed (0: from the limits above)
 };
 
 /// The particle side of a scene (DESIGN.md "One coupled step", step 2): particles in a domain with
@@ -68,6 +85,13 @@ class Simulation {
   E& add_effect(Args&&... args) {
     return static_cast<E&>(add_effect(std::make_unique<E>(std::forward<Args>(args)...)));
   }
+  /// Chooses the time steps from the registered effects for particles like `typical` (TimeStepRules)
+  /// and returns Δt_p. Call it after the effects are added and before the first step, in place of
+  /// giving SimulationParams::time_step (and multi_rate.collision_step); clog::Error if no effect
+  /// has a stable step.
+  double choose_time_steps(const NewParticle& typical, const TimeStepRules& rules = {});
+  /// Multi-rate: Δt_p / Δt_c (1 in single-rate stepping).
+  int substeps() const { return substeps_; }
   /// Installs an inlet; it injects every `every_steps` steps the particles of that interval.
   void set_inlet(const InletParams& params, int every_steps = 1);
 
@@ -108,6 +132,8 @@ class Simulation {
  private:
   void update_neighbors();
   void check_time_step();
+  // Validates the steps (Δt_p and, multi-rate, Δt_c) and derives substeps_.
+  void set_time_steps(double time_step, double collision_step);
   void compute_forces(double t, std::uint64_t step);
   // clog::Error naming the first particle whose position or velocity is not finite.
   void require_finite_state() const;

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -62,6 +63,12 @@ void write_gas_state(const std::filesystem::path& path, const fluid::GasSolver& 
 /// boundaries as the writer's); clog::Error as read_checkpoint, or if the grid differs; the solver
 /// is left unchanged then.
 void read_gas_state(const std::filesystem::path& path, fluid::GasSolver& gas);
+
+/// A snapshot for the capture measurements on a run's own state: the deposited particles
+/// (flag_deposited) as CSV, x,y,z,r,q in SI, in `<prefix>_deposit.csv`, and the gas state
+/// (write_gas_state) in `<prefix>.gas`; clog_capture reads them (--deposit, --gas-state). Both
+/// written atomically.
+void write_deposit_snapshot(const std::string& prefix, const Simulation& simulation, const fluid::GasSolver& gas);
 
 /// FNV-1a 64-bit hash (exposed for tests).
 std::uint64_t fnv1a64(std::span<const std::byte> bytes);
