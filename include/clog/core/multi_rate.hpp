@@ -54,10 +54,11 @@ namespace clog {
 struct MultiRateParams {
   bool enabled = false;
   /// Δt_c, s: the collision sub-step; SimulationParams::time_step (Δt_p) must be a whole multiple.
-  /// With adaptive_collision_step it is the shortest sub-step ever taken.
+  /// With adaptive_collision_step it is the shortest sub-step ever taken. Both may be left 0 and
+  /// chosen from the effects by Simulation::choose_time_steps.
   double collision_step = 0.0;
   /// Choose the sub-step at each particle step from the colliding pairs' own speeds
-  /// (Effect::collision_step: for contacts, the collision time at each pair's normal speed), never
+  /// (Effect::limit_collision_steps: for contacts, the collision time at each pair's normal speed), never
   /// shorter than collision_step; false: always collision_step.
   bool adaptive_collision_step = true;
   /// With adaptive_collision_step: split a particle step into a fine and a coarse sub-step group
