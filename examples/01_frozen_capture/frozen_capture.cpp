@@ -205,24 +205,17 @@ int main(int argc, char** argv) try {
   // Step 5: the effects: drag from the gas (frozen particles excluded, so they never move again)
   // and the soft repulsion, whose stiffness allows a 5% overlap under the full drag force.
   const double drag_scale = 6.0 * units::pi * par.gas_viscosity * rp * par.inlet_velocity;  // N
-  std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(std::make_unique<drag::DragEffect>(
-      GasProperties{.viscosity = par.gas_viscosity, .density = par.gas_density}, sampler, drag::make_drag_closure("benyahia"),
-      drag::DragOptions{.rotational = false, .skip_deposited = true}));
-  effects.push_back(std::make_unique<SoftRepulsion>(drag_scale / (0.05 * rp)));
-
-  // The time step: 90% of the smallest stable step the effects report for a particle of the
-  // injected kind.
-  ParticleStore probe;
-  probe.add({.radius = rp, .density = par.particle_density});
-  double stable = std::numeric_limits<double>::infinity();
-  for (const auto& e : effects) stable = std::min(stable, e->stable_time_step(probe).value_or(stable));
   SimulationParams numerics;
-  numerics.time_step = 0.9 * stable;   // s
-  numerics.neighbor_skin = rp;         // m: rebuilds every ~12 steps at U0
+  numerics.neighbor_skin = rp;  // m: rebuilds every ~12 steps at U0
   Simulation sim(domain, numerics);
   sim.add_wall(fiber);
-  for (auto& e : effects) sim.add_effect(std::move(e));
+  sim.add_effect<drag::DragEffect>(GasProperties{.viscosity = par.gas_viscosity, .density = par.gas_density}, sampler,
+                                   drag::make_drag_closure("benyahia"),
+                                   drag::DragOptions{.rotational = false, .skip_deposited = true});
+  sim.add_effect<SoftRepulsion>(drag_scale / (0.05 * rp));
+  // The time step: 90% of the smallest stable step the effects report for a particle of the
+  // injected kind (Simulation::choose_time_steps).
+  sim.choose_time_steps({.radius = rp, .density = par.particle_density});
 
   // Step 6: the inlet — particles enter at x = r_p with the gas velocity.
   InletParams inlet;
