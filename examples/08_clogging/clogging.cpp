@@ -89,7 +89,7 @@ struct Parameters {
   std::string coulomb_images = "open";        // which images the Coulomb sum includes: open, shell, all (README)
   int max_substeps = 10000;                   // cap on particle steps per fluid step
   std::string stepping = "multi-rate";        // multi-rate (per-particle rates) or single-rate (the reference)
-  double particle_step_in_collision = 0.0;    // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
+  int particle_step_in_collision = 0;         // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
   double fluid_step_tilde = 0.05;             // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit; README)
   double gas_tolerance = 1e-6;                // --gas-tolerance: relative residual of a gas step's linear solves
   bool adaptive_collision_step = true;        // --collision-step two-level or adaptive (from the pairs' speeds), or fixed
@@ -134,8 +134,7 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--coulomb-images", p.coulomb_images, "images in the Coulomb sum (README)").choices({"open", "shell", "all"});
   cli.add("--max-substeps", p.max_substeps, "cap on particle steps per fluid step").range(1, 1e6);
   cli.add("--stepping", p.stepping, "per-particle rates, or the fully resolved reference").choices({"multi-rate", "single-rate"});
-  int particle_step = 0;
-  cli.add("--particle-step", particle_step, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
+  cli.add("--particle-step", p.particle_step_in_collision, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
   cli.add("--fluid-step", p.fluid_step_tilde, "fluid step in r_f / U0 (0: the gas's Courant limit)").range(0.0, 1.0);
   cli.add("--gas-tolerance", p.gas_tolerance, "relative residual of each linear solve of a gas step").range(1e-12, 1e-3);
   std::string collision_step = "adaptive";
@@ -161,7 +160,6 @@ Parameters parse(int argc, char** argv, bool& help) {
   help = !cli.parse(argc, argv);
   if (help) return p;
   p.rp = radius_um * 1e-6;
-  p.particle_step_in_collision = particle_step;
   p.adaptive_collision_step = collision_step != "fixed";
   p.two_level_substeps = collision_step == "two-level";
   std::sort(p.snapshots.begin(), p.snapshots.end());
@@ -280,7 +278,7 @@ int main(int argc, char** argv) try {
   // is shorter, and sub-steps at Δt_c only the particles that touch or are about to.
   const double dt_p = sim.choose_time_steps({.radius = rp, .density = par.rho_p},
                                             {.travel = 0.05 * rp, .speed = 4 * par.U0,
-                                             .substeps = int(par.particle_step_in_collision)});
+                                             .substeps = par.particle_step_in_collision});
   const double dt_c = sim.collision_step(), substeps = sim.substeps();
   // The Coulomb field is refreshed every --coulomb-refresh collision steps' worth of time.
   const int coulomb_period = std::max(1, int(std::lround(par.coulomb_refresh / substeps)));

@@ -448,8 +448,9 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
         continue;
       }
       const ContactKinematics kin{p.normal, overlap, v[i], w[i], Vec3::Zero(), r[i], 0.0};
-      ContactState trial = contact.state;
-      const ContactResult res = evaluate_contact(contact.constants, laws, kin, advance ? contact.state : trial, dt);
+      ContactState trial;  // dt = 0: the state's force only, as for the pairs
+      const ContactResult res =
+          evaluate_contact(contact.constants, laws, kin, advance ? contact.state : (trial = contact.state), dt);
       sink.force[i] += res.force;
       sink.torque[i] += res.torque_i;
     }

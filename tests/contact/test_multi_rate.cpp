@@ -410,20 +410,6 @@ TEST_CASE("two-level sub-steps converge to the resolved impact on a settled laye
   CHECK(deviation[1] * 4 < deviation[0]);
 }
 
-namespace {
-// A particle-rate effect with a given stable step and no force (for choose_time_steps).
-class StableStepOnly final : public Effect {
- public:
-  explicit StableStepOnly(double step) : step_(step) {}
-  std::string name() const override { return "stable step only"; }
-  std::optional<double> stable_time_step(const ParticleStore&) const override { return step_; }
-  void add_forces(const StepContext&, const ParticleStore&, ForceSink) override {}
-
- private:
-  double step_;
-};
-}  // namespace
-
 TEST_CASE("the time steps are chosen from the registered effects: contact for Δt_c, the slow ones for Δt_p") {
   // Δt_c = 0.9 × the contact's stable step (its collision time / safety factor, for the typical
   // particle); Δt_p the largest whole multiple of Δt_c within 0.025 × the slow effect's stable
@@ -438,7 +424,7 @@ TEST_CASE("the time steps are chosen from the registered effects: contact for Δ
     Simulation sim(domain, params);
     CHECK_THROWS_WITH(sim.choose_time_steps({.radius = rp, .density = rho}), Catch::Contains("no registered effect"));
     sim.add_effect<ContactEffect>(cp);
-    sim.add_effect<StableStepOnly>(4000 * stable);  // 0.025 × it = 100 stable steps = 111.1 Δt_c
+    sim.add_effect<testing::StableStepOnly>(4000 * stable);  // 0.025 × it = 100 stable steps = 111.1 Δt_c
     sim.add_particle({.position = Vec3::Zero(), .radius = rp, .density = rho});
     CHECK_THROWS_WITH(sim.step(), Catch::Contains("no time step"));
     const double dt_p = sim.choose_time_steps({.radius = rp, .density = rho});

@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 #include <clog/core.hpp>
 
+#include "../support/test_effects.hpp"
+
 using namespace clog;
 
 namespace {
@@ -106,17 +108,9 @@ TEST_CASE("a non-finite force stops the step naming the effect and the particle"
 }
 
 TEST_CASE("stable time step is the smallest hint of the effects") {
-  class Stiff final : public Effect {
-   public:
-    explicit Stiff(double h) : h_(h) {}
-    std::string name() const override { return "stiff"; }
-    std::optional<double> stable_time_step(const ParticleStore&) const override { return h_; }
-    void add_forces(const StepContext&, const ParticleStore&, ForceSink) override {}
-    double h_;
-  };
   auto sim = small_scene(1);
   CHECK_FALSE(sim.stable_time_step().has_value());
-  sim.add_effect<Stiff>(3e-6);
-  sim.add_effect<Stiff>(1e-6);
+  sim.add_effect<testing::StableStepOnly>(3e-6);
+  sim.add_effect<testing::StableStepOnly>(1e-6);
   CHECK(sim.stable_time_step() == 1e-6);
 }

@@ -82,4 +82,16 @@ class ConstantForce final : public Effect {
   Vec3 force_;
 };
 
+/// No force, only a stable time step (for the time-step choices of the scheduler and Simulation).
+class StableStepOnly final : public Effect {
+ public:
+  explicit StableStepOnly(double step) : step_(step) {}
+  std::string name() const override { return "stable step only"; }
+  std::optional<double> stable_time_step(const ParticleStore&) const override { return step_; }
+  void add_forces(const StepContext&, const ParticleStore&, ForceSink) override {}
+
+ private:
+  double step_;
+};
+
 }  // namespace clog::testing

@@ -22,10 +22,10 @@ struct ContactParams {
   double max_impact_speed = 1.0;
   /// Stable step = collision time / safety_factor (20 resolves a Hertz impact to ~1% in e).
   double safety_factor = 20.0;
-  /// Multi-rate adaptive sub-steps (collision_step): sub-steps per small-oscillation period of an
-  /// adhesive contact (>= 4; velocity Verlet is stable above π). The impact's own time scales keep
-  /// safety_factor; a settled contact, whose normal speed is small, is limited by this alone
-  /// (benchmarks/README.md, "Settled contacts": its price in the scene).
+  /// Multi-rate adaptive sub-steps (limit_collision_steps): sub-steps per small-oscillation period
+  /// of an adhesive contact (>= 4; velocity Verlet is stable above π). The impact's own time
+  /// scales keep safety_factor; a settled contact, whose normal speed is small, is limited by this
+  /// alone (benchmarks/README.md, "Collision sub-steps and the Coulomb refresh": its price).
   double oscillation_steps = 20.0;
 };
 
@@ -106,8 +106,8 @@ class ContactEffect final : public Effect {
     std::uint32_t i, k;
   };
   std::vector<MemberPair> member_pairs_;
-  std::size_t fine_pairs_ = 0;
-  std::vector<double> spread_;  // limit_collision_steps: per slot, the shorter need of the pair's members  // two-level sub-steps: member_pairs_[0, fine_pairs_) have a fine member
+  std::size_t fine_pairs_ = 0;  // two-level sub-steps: member_pairs_[0, fine_pairs_) have a fine member
+  std::vector<double> spread_;  // limit_collision_steps: per slot, the shorter need of the pair's members
   std::uint64_t member_version_ = ~std::uint64_t{0}, member_list_build_ = ~std::uint64_t{0},
                 member_layout_ = ~std::uint64_t{0};
   // Multi-rate sub-steps: the members near enough a wall to touch it within the particle step

@@ -3,8 +3,8 @@
 /// Runs the registered effects, each at its own refresh period, times them and checks their output.
 
 #include <memory>
-#include <string>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "clog/core/effect.hpp"
