@@ -31,8 +31,10 @@
 /// FMM price of accuracy at the anchors' sizes (fmm_price): N = 1e5 and 1e6, requests 1e-3 …
 /// 1e-10, 1 and 2 threads; see fmm_price().
 ///
+/// The "auto" crossover with the direct sum (fmm_crossover): see fmm_crossover().
+///
 /// Usage: clog_bench_field [--out DIR] [--max-n N] [--max-seconds S] [--wait-idle S]
-///                         [--part all|scaling|accuracy|price]
+///                         [--part all|scaling|accuracy|price|crossover]
 /// Writes DIR/field_scaling.csv (method,n,threads,seconds,first_call_seconds,achieved_error) and
 /// DIR/field_accuracy.csv (method,requested_accuracy,achieved_error,seconds,parameters) and prints
 /// both tables.
@@ -53,6 +55,7 @@
 #include "clog/electrostatics/direct_sum.hpp"
 #include "clog/electrostatics/ewald.hpp"
 #include "clog/electrostatics/fast_multipole.hpp"
+#include "clog/electrostatics/field_method.hpp"
 #include "clog/electrostatics/particle_mesh_ewald.hpp"
 #include "clog/electrostatics/slab_ewald.hpp"
 
@@ -90,7 +93,7 @@ Options parse(int argc, char** argv) {
   clog::bench::add_common_options(cli, o.out, o.wait_idle);
   cli.add("--max-n", o.max_n, "largest number of charges").range(10, 1e8);
   cli.add("--max-seconds", o.max_seconds, "skip a method once one run takes longer than this").range(0.0, 86400).above(0.0);
-  cli.add("--part", o.part, "which tables to make").choices({"all", "scaling", "accuracy", "price"});
+  cli.add("--part", o.part, "which tables to make").choices({"all", "scaling", "accuracy", "price", "crossover"});
   clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }
@@ -193,11 +196,13 @@ double sampled_error(const Charges& c, const std::vector<Vec3>& field, int count
   return std::sqrt(num / den);
 }
 
-/// The FMM's price of accuracy at the anchors' sizes (issue 14): N = 1e5 and 1e6 uniform charges
-/// (as in the scaling runs), requests 1e-3 … 1e-10 with the error control, 1 and 2 threads.
+/// The FMM's price of accuracy at the anchors' sizes (issue 14): N = 1e4, 1e5 and 1e6 uniform
+/// charges (as in the scaling runs), requests 1e-3 … 1e-10 with the error control, 1 and 2 threads.
 /// Writes DIR/fmm_price.csv (n,threads,requested_accuracy,achieved_error,estimated_error,order,
-/// passes,seconds,first_call_seconds,parameters): seconds a later call (one pass from the last
-/// call's order), first_call_seconds the first (pilot and final passes).
+/// passes,seconds,first_call_seconds,near_seconds,far_seconds,modeled_near_seconds,
+/// modeled_far_seconds,parameters): seconds a later call (one pass from the last call's order),
+/// first_call_seconds the first (the cost model's choice, pilot and final passes); the measured
+/// near and far phases of the later call beside the cost model's prediction of them.
 void fmm_price(const Options& opt) {
   const auto path = std::filesystem::path(opt.out) / "fmm_price.csv";
   std::ofstream csv = clog::bench::open_csv(path);
@@ -206,11 +211,12 @@ void fmm_price(const Options& opt) {
   csv << clog::bench::csv_header(clog::bench::join_threads(threads))
       << ", charges uniform in [-1;1] fC in a cube of edge 10 um N^(1/3), field and potential; "
          "achieved_error over all charges against the direct sum (N = 1e6: estimated on 20000 random charges)\n";
-  csv << "n,threads,requested_accuracy,achieved_error,estimated_error,order,passes,seconds,first_call_seconds,parameters\n";
+  csv << "n,threads,requested_accuracy,achieved_error,estimated_error,order,passes,seconds,first_call_seconds,"
+         "near_seconds,far_seconds,modeled_near_seconds,modeled_far_seconds,parameters\n";
   csv.precision(6);
   std::printf("%8s %7s %9s %14s %14s %5s %6s %9s %10s\n", "n", "threads", "requested", "achieved", "estimated",
               "order", "passes", "seconds", "first call");
-  for (const double nd : {1e5, 1e6}) {
+  for (const double nd : {1e4, 1e5, 1e6}) {
     if (nd > opt.max_n) break;
     const auto n = std::size_t(nd);
     const Charges c = random_charges(n, Vec3::Constant(1e-5 * std::cbrt(nd)), -1e-15, 1e-15, 17);
@@ -238,7 +244,8 @@ void fmm_price(const Options& opt) {
         char params[96];
         std::snprintf(params, sizeof params, "theta=%g leaf=%d", fmm.opening_angle(), fmm.leaf_size());
         csv << n << "," << t << "," << std::pow(10.0, -e) << "," << err << "," << st.estimated_error << ","
-            << fmm.order() << "," << st.far_passes << "," << seconds << "," << first << "," << params << "\n"
+            << fmm.order() << "," << st.far_passes << "," << seconds << "," << first << "," << st.seconds_near << ","
+            << st.seconds_far << "," << st.modeled_seconds_near << "," << st.modeled_seconds_far << "," << params << "\n"
             << std::flush;
         std::printf("%8zu %7d %9.0e %14.3e %14.3e %5d %6d %9.4g %10.4g  %s\n", n, t, std::pow(10.0, -e), err,
                     st.estimated_error, fmm.order(), st.far_passes, seconds, first, params);
@@ -247,6 +254,43 @@ void fmm_price(const Options& opt) {
     }
   }
   omp_set_num_threads(1);
+}
+
+/// The "auto" crossover (issue 14): for requests 1e-3, 1e-6 and 1e-8, the direct sum and a later
+/// FMM call (1 thread) on N = 1000 … 24 000 uniform charges, beside the cost model's FMM time
+/// (FastMultipole::modeled_seconds) and the crossover "auto" takes from it
+/// (fmm_crossover_charges). Writes DIR/fmm_crossover.csv
+/// (requested_accuracy,n,direct_seconds,fmm_seconds,modeled_fmm_seconds,modeled_direct_seconds,auto_crossover).
+void fmm_crossover(const Options& opt) {
+  const auto path = std::filesystem::path(opt.out) / "fmm_crossover.csv";
+  std::ofstream csv = clog::bench::open_csv(path);
+  if (!csv) std::exit(1);
+  csv << clog::bench::csv_header("1") << ", charges uniform in [-1;1] fC in a cube of edge 10 um N^(1/3), field and potential\n";
+  csv << "requested_accuracy,n,direct_seconds,fmm_seconds,modeled_fmm_seconds,modeled_direct_seconds,auto_crossover\n";
+  csv.precision(6);
+  omp_set_num_threads(1);
+  std::printf("%9s %7s %10s %10s %10s %10s %9s\n", "requested", "n", "direct", "fmm", "model fmm", "model dir", "crossover");
+  for (const double accuracy : {1e-3, 1e-6, 1e-8}) {
+    const std::size_t crossover = es::fmm_crossover_charges(accuracy);
+    for (const std::size_t n : {1000, 2000, 3000, 4000, 6000, 8000, 12000, 16000, 24000}) {
+      clog::bench::wait_idle_or_warn(opt.wait_idle);
+      const Charges c = random_charges(n, Vec3::Constant(1e-5 * std::cbrt(double(n))), -1e-15, 1e-15, 23);
+      std::vector<Vec3> field;
+      es::DirectSum direct(permittivity);
+      const double direct_seconds = time_compute(direct, c, field);
+      es::FastMultipole fmm({.permittivity = permittivity, .accuracy = accuracy});
+      const double fmm_seconds = time_compute(fmm, c, field);
+      es::FastMultipole model({.permittivity = permittivity, .accuracy = accuracy});
+      const double modeled = model.modeled_seconds(c.set());
+      const double modeled_direct = es::FastMultipole::modeled_direct_seconds(double(n) * double(n - 1));
+      csv << accuracy << "," << n << "," << direct_seconds << "," << fmm_seconds << "," << modeled << ","
+          << modeled_direct << "," << crossover << "\n" << std::flush;
+      std::printf("%9.0e %7zu %10.4g %10.4g %10.4g %10.4g %9zu\n", accuracy, n, direct_seconds, fmm_seconds, modeled,
+                  modeled_direct, crossover);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("wrote %s\n", path.c_str());
 }
 
 std::string ewald_description(const es::Ewald& e) {
@@ -478,5 +522,6 @@ int main(int argc, char** argv) {
   if (opt.part == "all" || opt.part == "scaling") scaling(opt);
   if (opt.part == "all" || opt.part == "accuracy") accuracy(opt);
   if (opt.part == "all" || opt.part == "price") fmm_price(opt);
+  if (opt.part == "all" || opt.part == "crossover") fmm_crossover(opt);
   return 0;
 }

@@ -91,6 +91,50 @@ constexpr double default_decay_exponent = 1.5;
 /// 1e5 uniform charges, up to 3e-3 for Plummer and cake sets): it predicts the final order, from
 /// which the leaf size and, for fine requests, θ are chosen before the tree is built.
 constexpr double typical_error_constant = 1e-3;
+/// The cost model's error constant for a tree: C falls as the leaves grow (the near field, exact,
+/// carries more of |E|): measured C ≈ 2e-3 at 24 charges per leaf, 2.5e-4 at 195, 1.5e-4 at 300
+/// (uniform charges, θ 0.6 … 0.85), so C = constant_times_occupancy / (N / leaves), within
+/// [1e-5, 1e-2]; the first controlled call measures it (FastMultipole, "Cost").
+constexpr double default_constant_times_occupancy = 0.05;
+double constant_for(double constant_times_occupancy, double occupancy) {
+  return std::clamp(constant_times_occupancy / occupancy, 1e-5, 1e-2);
+}
+
+/// The cost model (FastMultipole, "Cost"): the seconds of one evaluation on one core, from the
+/// interactions counted on the tree and its lists: the near field per pair of charges (in
+/// different leaves or in one; mutual kernel, E and φ) and per pair of leaves, an M2L per
+/// interaction and per (p' + 1)³ from rotation_min_order up (by rotation) or (p' + 1)⁴ below
+/// (direct), P2M and L2P per charge and (p + 1)², M2M and L2L per cell and (p + 1)³. Fitted by
+/// non-negative least squares to the measured near and far phases of 256 evaluations (θ 0.6 …
+/// 0.85, leaves 128 and 512, orders 4 … 28; 5000, 2e4, 1e5 uniform and 1e5 Plummer charges) on
+/// the project's machine (AMD EPYC, AVX-512, one thread, another job on the second core): 9 %
+/// rms, 30 % at most; at fixed order its choice of (θ, leaf) costs 1 % more than the measured
+/// best on average (benchmarks/README.md, "The FMM's cost model").
+constexpr double seconds_per_near_pair = 5.85e-10, seconds_per_leaf_pair = 2.29e-7;
+constexpr double seconds_per_m2l = 4.12e-8, seconds_per_m2l_rotated = 1.96e-10, seconds_per_m2l_direct = 5.11e-11;
+constexpr double seconds_per_charge_expansion = 7.92e-10, seconds_per_cell_shift = 1.18e-9;
+/// the tree and its lists: per charge, and per listed interaction (M2L and P2P)
+constexpr double seconds_per_tree_charge = 5e-9, seconds_per_listed_interaction = 4.6e-8;
+/// the direct sum (DirectSum, and the error control's sample): one ordered pair, E and φ
+/// (benchmarks/README.md, "Direct-sum kernel": 2.21e9 pairs/s)
+constexpr double seconds_per_direct_pair = 4.5e-10;
+
+struct CostEstimate {
+  double near = 0.0, far = 0.0;
+  double total() const { return near + far; }
+};
+
+/// The opening angles and leaf sizes the cost model chooses among (FastMultipole, "Cost"); an
+/// opening angle is a candidate where the order it needs, at the typical error constant, is at
+/// most default_max_order.
+constexpr double candidate_opening_angles[] = {0.6, 0.65, 0.7, 0.75, 0.8, 0.85};
+constexpr int candidate_leaf_sizes[] = {128, 512};
+
+/// ⌈ln(error / C) / ln θ⌉ in [1, 40]
+int order_at(double error, double constant, double theta) {
+  const double p = std::ceil(std::log(error / constant) / std::log(theta));
+  return int(std::clamp(p, 1.0, double(detail::max_expansion_order)));
+}
 
 double opening_angle_from_accuracy(double accuracy, int leaf_size) {
   if (order_from_accuracy(accuracy, default_opening_angle, leaf_size) <= default_max_order)
@@ -143,6 +187,7 @@ struct FastMultipole::Tree {
   void build(const ChargeSet& c, int leaf_size, double reuse_distance);
   void traverse(double theta);
   void assign_orders(int p);
+  CostEstimate modeled_cost(int p) const;
   void far_field(int p, bool sample_only);
   void near_field(bool spheres, bool newton, bool with_potential);
   void sample_exact(std::size_t count, bool spheres);
@@ -331,6 +376,24 @@ void FastMultipole::Tree::assign_orders(int p) {
   m2l_order.resize(m2l_slope.size());
   for (std::size_t k = 0; k < m2l_slope.size(); ++k)
     m2l_order[k] = std::uint8_t(std::clamp(int(std::ceil(p * double(m2l_slope[k]) - 1e-9)), 1, p));
+}
+
+// The cost model's seconds of an evaluation at order p with the current lists (near field, far
+// field): the pairs counted in near_cost, each M2L at its own order p' (assign_orders), the
+// expansions of every charge and the shifts of every cell.
+CostEstimate FastMultipole::Tree::modeled_cost(int p) const {
+  CostEstimate cost;
+  cost.near = seconds_per_near_pair * near_cost.back() + seconds_per_leaf_pair * double(near_pairs.size());
+  double m2l = 0.0;
+  for (const float slope : m2l_slope) {  // w = p' + 1
+    const double w = std::clamp(std::ceil(p * double(slope) - 1e-9), 1.0, double(p)) + 1.0;
+    m2l += seconds_per_m2l +
+           (w >= rotation_min_order + 1 ? seconds_per_m2l_rotated * w * w * w : seconds_per_m2l_direct * w * w * w * w);
+  }
+  const double p1 = p + 1.0;
+  cost.far = m2l + seconds_per_charge_expansion * double(n) * p1 * p1 +
+             seconds_per_cell_shift * double(cells.size()) * p1 * p1 * p1;
+  return cost;
 }
 
 // The far field at order p: P2M in the leaves, M2M up, M2L from the lists, L2L down, L2P into
@@ -591,6 +654,7 @@ FastMultipole::FastMultipole(const FmmParams& params)
   if (params.error_samples < 0 || params.error_samples > 65536)
     throw_out_of_range("FastMultipole", "error_samples", params.error_samples, "0 (the a-priori rule) ... 65536");
   require_non_negative("FastMultipole", "reuse_distance", params.reuse_distance);
+  constant_times_occupancy_ = default_constant_times_occupancy;
   const bool controlled = params.order == 0 && params.error_samples > 0;
   if (controlled) {
     // the expected final order at the typical constant sets θ (shrunk where it would pass
@@ -636,8 +700,15 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     tick = now;
   };
   if (rebuild) {
-    t.build(c, leaf_size_, params_.reuse_distance);
-    t.traverse(theta_);
+    // the opening angle and leaf size from the cost model, on the first call and when N has
+    // changed twofold since the last choice; else the tree at the chosen ones
+    const bool model = params_.order == 0 && (params_.opening_angle == 0.0 || params_.leaf_size == 0);
+    if (model && (chosen_for_ == 0 || n > 2 * chosen_for_ || 2 * n < chosen_for_ || rechoose_)) {
+      choose_tree(c);
+    } else {
+      t.build(c, leaf_size_, params_.reuse_distance);
+      t.traverse(theta_);
+    }
   }
   lap(stats_.seconds_tree);
 
@@ -711,6 +782,15 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
     p = std::max(p + 1, predict(p, error, decay));
   }
   order_ = p;
+  // The first controlled call at a choice measures the error constant C = error / θ^p; one that
+  // differs threefold from the constant the choice assumed makes the next call choose again
+  // with it (FastMultipole, "Cost").
+  if (controlled && !constant_measured_ && last_error_ > floor_error) {
+    constant_measured_ = true;
+    const double measured = last_error_ / std::pow(theta_, p) * occupancy_;
+    if (measured > 3.0 * constant_times_occupancy_ || 3.0 * measured < constant_times_occupancy_)
+      constant_times_occupancy_ = measured, rechoose_ = true;
+  }
 
   // 5. Back to input order and SI: E scales as 1/length², φ as 1/length.
   const double kE = coulomb_constant_ * t.inv_size * t.inv_size, kphi = coulomb_constant_ * t.inv_size;
@@ -728,11 +808,89 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
       stats_.p2p_pairs += std::size_t(t.cells[a].end - t.cells[a].begin) *
                           (t.cells[t.p2p_source[l]].end - t.cells[t.p2p_source[l]].begin);
   stats_.rebuilt = rebuild;
+  const CostEstimate modeled = t.modeled_cost(p);
+  stats_.modeled_seconds_near = modeled.near, stats_.modeled_seconds_far = modeled.far;
 }
 
-int FastMultipole::order_for(double error, double constant) const {
-  const double p = std::ceil(std::log(error / constant) / std::log(theta_));
-  return int(std::clamp(p, 1.0, double(detail::max_expansion_order)));
+double FastMultipole::modeled_direct_seconds(double pairs) { return seconds_per_direct_pair * pairs; }
+
+double FastMultipole::modeled_seconds(const ChargeSet& c) {
+  const std::size_t n = c.position.size();
+  if (c.charge.size() != n)
+    throw Error(fmt::format("FastMultipole::modeled_seconds: {} positions but {} charges", n, c.charge.size()));
+  for (std::size_t i = 0; i < n; ++i)
+    if (!c.position[i].allFinite())
+      throw Error(fmt::format("FastMultipole::modeled_seconds: charge {} has a non-finite position", i));
+  if (n == 0) return 0.0;
+  Tree& t = *tree_;
+  if (params_.order == 0 && (params_.opening_angle == 0.0 || params_.leaf_size == 0)) {
+    choose_tree(c);
+  } else {
+    t.build(c, leaf_size_, params_.reuse_distance);
+    t.traverse(theta_);
+  }
+  const bool controlled = params_.order == 0 && params_.error_samples > 0;
+  const double occupancy = double(n) / double(t.leaves.size());
+  const int p = controlled ? order_for(error_aim * params_.accuracy, constant_for(constant_times_occupancy_, occupancy))
+                           : order_;
+  const double sample = controlled ? double(std::max(std::size_t(params_.error_samples), min_sample_pairs / n + 1)) : 0.0;
+  const double listed = double(t.m2l_source.size() + t.p2p_source.size());
+  return t.modeled_cost(p).total() + seconds_per_direct_pair * sample * double(n) +
+         seconds_per_tree_charge * double(n) + seconds_per_listed_interaction * listed;
 }
+
+// The cost model's choice (FastMultipole, "Cost"): for each candidate leaf size a tree, for each
+// candidate opening angle its lists and the modeled time at the order that angle needs (at the
+// typical error constant); the cheapest is built. A request finer than every candidate reaches
+// at default_max_order takes the angle that order needs.
+void FastMultipole::choose_tree(const ChargeSet& c) {
+  Tree& t = *tree_;
+  const bool controlled = params_.error_samples > 0;
+  const double aim = controlled ? error_aim * params_.accuracy : params_.accuracy;
+  std::vector<int> leaf_sizes(std::begin(candidate_leaf_sizes), std::end(candidate_leaf_sizes));
+  if (params_.leaf_size > 0) leaf_sizes = {params_.leaf_size};
+  double best = std::numeric_limits<double>::infinity(), best_theta = theta_;
+  int best_leaf = leaf_size_, built_leaf = 0;
+  double traversed_theta = 0.0;
+  for (const int leaf : leaf_sizes) {
+    t.build(c, leaf, params_.reuse_distance);
+    built_leaf = leaf;
+    const double occupancy = double(c.position.size()) / double(t.leaves.size());
+    const double constant = controlled ? constant_for(constant_times_occupancy_, occupancy) : error_constant(leaf);
+    std::vector<double> angles;
+    if (params_.opening_angle > 0.0) {
+      angles = {params_.opening_angle};
+    } else {
+      for (const double theta : candidate_opening_angles)
+        if (std::log(aim / constant) / std::log(theta) <= default_max_order) angles.push_back(theta);
+      if (angles.empty()) angles = {std::pow(aim / constant, 1.0 / default_max_order)};
+    }
+    for (const double theta : angles) {
+      t.traverse(theta);
+      traversed_theta = theta;
+      const double cost = t.modeled_cost(order_at(aim, constant, theta)).total();
+      if (cost < best) best = cost, best_theta = theta, best_leaf = leaf;
+    }
+  }
+  if (built_leaf != best_leaf) t.build(c, best_leaf, params_.reuse_distance);
+  if (built_leaf != best_leaf || traversed_theta != best_theta) t.traverse(best_theta);
+  const bool moved = best_theta != theta_ || best_leaf != leaf_size_;
+  theta_ = best_theta, leaf_size_ = best_leaf;
+  occupancy_ = double(c.position.size()) / double(t.leaves.size());
+  // The error history was of another tree: with a measured constant, the order it predicts here
+  // stands in for the last pass (one pass when it holds), else the next call pilots again.
+  if (moved && rechoose_) {
+    last_order_ = order_for(aim, constant_for(constant_times_occupancy_, occupancy_));
+    last_error_ = aim;
+  } else if (moved) {
+    last_order_ = 0, last_error_ = 0.0;
+  }
+  if (!controlled) order_ = order_from_accuracy(params_.accuracy, theta_, leaf_size_);
+  chosen_for_ = c.position.size();
+  constant_measured_ = rechoose_;  // a choice from a measured constant is kept
+  rechoose_ = false;
+}
+
+int FastMultipole::order_for(double error, double constant) const { return order_at(error, constant, theta_); }
 
 }  // namespace clog::electrostatics

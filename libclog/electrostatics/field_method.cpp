@@ -1,8 +1,14 @@
 #include "clog/electrostatics/field_method.hpp"
 
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "clog/core/error.hpp"
+#include "clog/core/rng.hpp"
 #include "clog/electrostatics/direct_sum.hpp"
 #include "clog/electrostatics/ewald.hpp"
 #include "clog/electrostatics/fast_multipole.hpp"
@@ -19,6 +25,32 @@ const char* periodicity_name(Periodicity p) {
   return p == Periodicity::none ? "none" : p == Periodicity::yz ? "yz" : "xyz";
 }
 }  // namespace
+
+std::size_t fmm_crossover_charges(double accuracy) {
+  require_accuracy("fmm_crossover_charges", accuracy);
+  static std::mutex guard;
+  static std::map<double, std::size_t> known;
+  const std::lock_guard lock(guard);
+  if (const auto it = known.find(accuracy); it != known.end()) return it->second;
+  // the FMM's modeled time minus the direct sum's, on n uniform random charges in a unit cube
+  auto fmm_minus_direct = [accuracy](std::size_t n) {
+    Rng rng(20261218);
+    std::vector<Vec3> x(n);
+    std::vector<double> q(n);
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = Vec3(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)), q[i] = rng.uniform(-1, 1);
+    FastMultipole fmm(FmmParams{.accuracy = accuracy});
+    return fmm.modeled_seconds({x, q, {}}) - FastMultipole::modeled_direct_seconds(double(n) * double(n - 1));
+  };
+  // up from 1000 charges in steps of 1.5 until the FMM is the cheaper, then bisection in ln n to 5 %
+  double lo = 1000, hi = 1000;
+  while (hi < 1e6 && fmm_minus_direct(std::size_t(hi)) > 0.0) lo = hi, hi *= 1.5;
+  while (hi > 1.05 * lo) {
+    const double mid = std::sqrt(lo * hi);
+    (fmm_minus_direct(std::size_t(mid)) > 0.0 ? lo : hi) = mid;
+  }
+  return known[accuracy] = std::size_t(std::lround(hi));
+}
 
 std::unique_ptr<FieldSolver> make_field_solver(const FieldMethodParams& p) {
   require_accuracy("make_field_solver", p.accuracy);  // one rule, whichever method is picked

@@ -1,9 +1,11 @@
 #include "fmm_rotation.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <random>
 #include <vector>
 
@@ -127,8 +129,9 @@ BlockReal real_form(const Eigen::MatrixXcd& K, int n) {
   return out;
 }
 
-/// The tables, built once: per degree the four fixed rotations, the Racah scale N_nm and the
-/// z-axis translation coefficients c(n, k, l) = (n + k)! / (N_nl N_kl).
+/// The tables: per degree the four fixed rotations (fitted on first use of the degree: 0.13 s for
+/// all 41 degrees, most of it in the highest), the Racah scale N_nm and the z-axis translation
+/// coefficients c(n, k, l) = (n + k)! / (N_nl N_kl).
 struct Tables {
   // forward (multipole into the rotated frame): conj T(G), then conj T(G⁻¹); back (local out of
   // it): T(G), then T(G⁻¹); G = R_x(π/2) takes the y axis onto z.
@@ -137,17 +140,24 @@ struct Tables {
   std::vector<double> translation;  // c(n, k, l) at [(l (P+1) + k)(P+1) + n]
   // M2M and L2L along z: a(n, k, m) = N_nm / (N_km (n − k)!) at [(m (P+1) + n)(P+1) + k], k ≤ n
   std::vector<double> shift;
-  Tables() {
+  std::atomic<int> rotations_to{-1};  // the rotations of degrees 0 … rotations_to are built
+  std::mutex building;
+  // the rotations of the degrees up to p (once; later calls read them without a lock)
+  void build_rotations(int p) {
+    const std::lock_guard lock(building);
     Eigen::Matrix3d G, Gi;
     G << 1, 0, 0, 0, 0, -1, 0, 1, 0;
     Gi = G.transpose();
-    for (int n = 0; n <= P; ++n) {
+    for (int n = rotations_to.load() + 1; n <= p; ++n) {
       const Eigen::MatrixXcd T = rotation_matrix(G, n), Ti = rotation_matrix(Gi, n);
-      forward_g.push_back(real_form(T.conjugate(), n));
-      forward_g_inv.push_back(real_form(Ti.conjugate(), n));
-      back_g.push_back(real_form(T, n));
-      back_g_inv.push_back(real_form(Ti, n));
+      forward_g[std::size_t(n)] = real_form(T.conjugate(), n);
+      forward_g_inv[std::size_t(n)] = real_form(Ti.conjugate(), n);
+      back_g[std::size_t(n)] = real_form(T, n);
+      back_g_inv[std::size_t(n)] = real_form(Ti, n);
+      rotations_to.store(n, std::memory_order_release);
     }
+  }
+  Tables() : forward_g(P + 1), forward_g_inv(P + 1), back_g(P + 1), back_g_inv(P + 1) {
     for (int n = 0; n <= P; ++n)
       for (int m = 0; m <= n; ++m) scale[n][m] = racah_scale(n, m);
     translation.assign(std::size_t(P + 1) * (P + 1) * (P + 1), 0.0);
@@ -165,8 +175,10 @@ struct Tables {
   }
 };
 
-const Tables& tables() {
-  static const Tables t;
+/// The tables with the rotations of degrees 0 … p.
+const Tables& tables(int p) {
+  static Tables t;
+  if (t.rotations_to.load(std::memory_order_acquire) < p) t.build_rotations(p);
   return t;
 }
 
@@ -272,7 +284,7 @@ Scratch scratch(int p) {
 CLOG_SIMD_CLONES
 void m2l_rotated_batch(const double* const* src_re, const double* const* src_im, const double (*d)[3],
                        const double* ratio, int count, int p, double* acc) {
-  const Tables& t = tables();
+  const Tables& t = tables(p);
   const std::size_t ne = expansion_size(p);
   const Scratch sc = scratch(p);
   double *u = sc.u, *v = sc.v, *cos_a = sc.cos_a, *sin_a = sc.sin_a, *cos_b = sc.cos_b, *sin_b = sc.sin_b;
@@ -340,7 +352,7 @@ void m2l_rotated_batch(const double* const* src_re, const double* const* src_im,
 
 CLOG_SIMD_CLONES
 void m2l_rotated_finish(const double* acc, int p, double* l_re, double* l_im) {
-  const Tables& t = tables();
+  const Tables& t = tables(p);
   for (int n = 0; n <= p; ++n) {
     const double* a = acc + std::size_t(n) * n * W;
     for (int c = 0; c < 2 * n + 1; ++c) {
@@ -356,7 +368,7 @@ void m2l_rotated_finish(const double* acc, int p, double* l_re, double* l_im) {
 CLOG_SIMD_CLONES
 void m2m_rotated(const double* const* child_re, const double* const* child_im, const double (*shift)[3],
                  double ratio, int count, int p, double* parent_re, double* parent_im) {
-  const Tables& t = tables();
+  const Tables& t = tables(p);
   const Scratch sc = scratch(p);
   double *u = sc.u, *v = sc.v;
   double inv_r[W];
@@ -418,7 +430,7 @@ void m2m_rotated(const double* const* child_re, const double* const* child_im, c
 CLOG_SIMD_CLONES
 void l2l_rotated(const double* parent_re, const double* parent_im, const double (*shift)[3], double ratio,
                  int count, int p, double* const* child_re, double* const* child_im) {
-  const Tables& t = tables();
+  const Tables& t = tables(p);
   const Scratch sc = scratch(p);
   double *u = sc.u, *v = sc.v;
   double inv_r[W];

@@ -17,10 +17,20 @@ TEST_CASE("make_field_solver: auto follows the periodicity and the number of cha
   const Vec3 hi(3e-4, 3e-5, 4e-5);
   CHECK(make_field_solver({.expected_charges = 100})->name() == "direct sum");
   CHECK(make_field_solver({.expected_charges = 10 * fmm_crossover_charges(1e-6)})->name() == "fmm");
-  // the crossover rises with the FMM's order at fine requests (measured 8000 … 16 000 at 1e-8)
-  CHECK(make_field_solver({.accuracy = 1e-8, .expected_charges = 8000})->name() == "direct sum");
-  CHECK(make_field_solver({.accuracy = 1e-8, .expected_charges = 16000})->name() == "fmm");
-  CHECK(make_field_solver({.accuracy = 1e-4, .expected_charges = 8000})->name() == "fmm");
+  // The crossover comes from the FMM's cost model: it rises with the FMM's order as requests get
+  // finer (the direct sum's cost does not change), and lies where the measured one does
+  // (benchmarks/README.md, "The FMM's cost model": between 2000 and 16 000 charges for 1e-3 … 1e-8).
+  std::size_t previous = 0;
+  for (const double accuracy : {1e-3, 1e-4, 1e-6, 1e-8, 1e-10}) {
+    const std::size_t crossover = fmm_crossover_charges(accuracy);
+    INFO("accuracy " << accuracy << ": crossover " << crossover);
+    CHECK(crossover >= previous);
+    CHECK(crossover >= 2000);
+    CHECK(crossover <= 16000);
+    previous = crossover;
+    CHECK(make_field_solver({.accuracy = accuracy, .expected_charges = crossover / 2})->name() == "direct sum");
+    CHECK(make_field_solver({.accuracy = accuracy, .expected_charges = 2 * crossover})->name() == "fmm");
+  }
   CHECK(make_field_solver({.periodicity = Periodicity::yz, .box_hi = hi, .expected_charges = 100})->name() ==
         "slab ewald (periodic yz)");
   CHECK(make_field_solver({.periodicity = Periodicity::yz, .box_hi = hi, .expected_charges = 100000})->name() ==

@@ -21,14 +21,16 @@ struct FmmParams {
   /// Target relative L2 error of the field (and of φ) over all charges (1e-12 ≤ accuracy ≤ 0.1).
   /// With `order` 0 the order is chosen for it by the error measured on a sample
   /// (`error_samples`): the achieved error lies between about 0.03 × and 1 × the request
-  /// (FastMultipole). θ = 0.65, shrunk for requests finer than p = 30 is expected to reach. When
-  /// compute() is not asked for φ, the field alone is held to it. From 1e-7 up it also lets the near field refine 1/r by one Newton step (relative
-  /// error ≤ 1.7e-8 in 1/r³) instead of to full precision.
+  /// (FastMultipole); θ and the leaf size then come from the cost model. When compute() is not
+  /// asked for φ, the field alone is held to it. From 1e-7 up it also lets the near field refine
+  /// 1/r by one Newton step (relative error ≤ 1.7e-8 in 1/r³) instead of to full precision.
   double accuracy = 1e-6;
   int order = 0;           ///< expansion order p (1 … 40); 0: from accuracy
-  double opening_angle = 0.0;  ///< θ of the acceptance criterion (0 < θ < 1); 0: from accuracy
-  /// most charges in a leaf cell (1 … 4096); 0: 2p² for the expected order p, within [128, 512]
-  /// ([64, 512] without error control)
+  /// θ of the acceptance criterion (0 < θ < 1); 0: with `order` 0 from the cost model
+  /// (FastMultipole, "Cost"), with an order given 0.65
+  double opening_angle = 0.0;
+  /// most charges in a leaf cell (1 … 4096); 0: with `order` 0 from the cost model (128 or 512),
+  /// with an order given 2p² within [64, 512]
   int leaf_size = 0;
   /// Error control: the charges (0 … 65536; at least 2^23 / N) at which each compute() evaluates
   /// the exact field by the direct sum (cost: that many × N pairs) to measure the achieved error and raise the
@@ -83,13 +85,23 @@ struct FmmParams {
 /// bound, p = ⌈ln(accuracy / 0.25) / ln θ⌉, at or below the request on every set tested but
 /// 1e2 … 1e4 below it on most.
 ///
-/// **Cost.** θ = 0.65 (shrunk to reach a request that p = 30 would not at C = 1e-3); the leaf
-/// size is 2p² within [128, 512] for the final order expected from C = 1e-3, so that low orders
-/// get smaller leaves (at a request of 1e-3 on 3e4 charges in the paper's box, leaves of 128 to
-/// 256 are the fastest, 32 three times slower: the P2P kernel runs ~1e9 pairs/s, so the near field
-/// is cheap; benchmarks/README.md, "FMM: the price of accuracy"). The sample's direct sum costs
-/// max(256 N, 2^23) pair interactions, 2–5 % of the evaluation at 1e5 charges. Called without a
-/// potential (an empty span), the near-field kernels skip φ: 9 % faster at order 19, 1e5 charges.
+/// **Cost.** θ and the leaf size are chosen together with the order by a cost model, on the first
+/// call and whenever N has changed twofold (unless given): for each candidate leaf size (128,
+/// 512) the tree is built, for each candidate θ (0.6 … 0.85, those at which the order the
+/// request needs at the typical error constant is at most 30) the lists are made, and the modeled
+/// time of the evaluation at that order is read off the counted interactions — near pairs of
+/// charges and of leaves, each M2L at its own order p' (∝ (p'+1)³ by rotation, (p'+1)⁴ below
+/// order 10), P2M and L2P per charge (∝ (p+1)²), M2M and L2L per cell (∝ (p+1)³), with constants
+/// fitted on this project's machine (fast_multipole.cpp; within 10 % rms of the measured near
+/// and far times over θ 0.6 … 0.85, leaves 128 and 512, orders 4 … 28, 2e4 … 1e6 uniform and
+/// Plummer charges; benchmarks/README.md, "The FMM's cost model"). The cheapest is built. Octree
+/// leaves of uniform charges are quantised (1e5 charges: 24 or 195 per leaf), so near and far
+/// work are balanced through θ: large leaves with a wide angle at moderate requests. Requests
+/// finer than every candidate angle reaches at p = 30 take the angle that p needs. `stats()`
+/// reports the model's prediction beside the measured phases, and modeled_seconds() what "auto"
+/// compares with the direct sum. The sample's direct sum costs max(256 N, 2^23) pair
+/// interactions, 2–5 % of the evaluation at 1e5 charges. Called without a potential (an empty
+/// span), the near-field kernels skip φ: 9 % faster at order 19, 1e5 charges.
 /// tests/electrostatics/test_fmm.cpp checks the window and the estimate. Open boundaries.
 /// Coordinates are
 /// rescaled to the root cell internally, so SI lengths of any size are fine. Work buffers and the
@@ -126,6 +138,15 @@ class FastMultipole final : public FieldSolver {
   std::string name() const override { return "fmm"; }
   void compute(const ChargeSet& charges, std::span<Vec3> field, std::span<double> potential) override;
 
+  /// The cost model's seconds of one compute() of `charges` on one thread, as a later call in a
+  /// simulation takes it (FastMultipole, "Cost"): the tree and its lists, the near field, one
+  /// far-field pass at the order the request is expected to need (at the typical error constant)
+  /// and the error control's sample. It chooses θ and the leaf size as compute() would, and
+  /// builds the tree for it. make_field_solver's "auto" weighs it against the direct sum.
+  double modeled_seconds(const ChargeSet& charges);
+  /// The cost model's seconds of a direct sum over `pairs` ordered pairs of charges (DirectSum)
+  static double modeled_direct_seconds(double pairs);
+
   /// p: the order of the last compute() (before the first, the a-priori rule's)
   int order() const { return order_; }
   double opening_angle() const { return theta_; }       ///< θ
@@ -141,6 +162,8 @@ class FastMultipole final : public FieldSolver {
     int far_passes = 0;
     double estimated_error = -1.0;
     double seconds_tree = 0, seconds_near = 0, seconds_far = 0, seconds_sample = 0;
+    /// the cost model's prediction of seconds_near and of one far-field pass at the final order
+    double modeled_seconds_near = 0, modeled_seconds_far = 0;
   };
   Stats stats() const { return stats_; }
 
@@ -153,7 +176,12 @@ class FastMultipole final : public FieldSolver {
   double coulomb_constant_;
   int last_order_ = 0;       // the last controlled pass: its order and sampled error (0: none)
   double last_error_ = 0.0;
+  std::size_t chosen_for_ = 0;  // the number of charges the cost model last chose θ and the leaf size for
+  double constant_times_occupancy_;  // the error model's C × charges per leaf (assumed, then measured)
+  double occupancy_ = 1.0;           // charges per leaf of the chosen tree
+  bool constant_measured_ = false, rechoose_ = false;
   int order_for(double error, double constant) const;  // ⌈ln(error / C) / ln θ⌉ in [1, 40]
+  void choose_tree(const ChargeSet& charges);         // θ and the leaf size by the cost model; builds the tree
   std::unique_ptr<Tree> tree_;
   Stats stats_;
 };

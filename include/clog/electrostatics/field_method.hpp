@@ -43,14 +43,12 @@ struct FieldMethodParams {
 };
 
 /// Above this many charges "auto" picks the FMM over the direct sum in open space, for a
-/// requested accuracy: 5000 down to 1e-6, then 5000 (1e-6 / accuracy)^0.2 (12 600 at 1e-8) as the
-/// FMM's order grows. Measured on one core with the error-controlled FMM (uniform charges, field
-/// and potential): at 1e-3 … 1e-6 the FMM takes 0.016–0.019 s against the direct sum's 0.011 s at
-/// 4000 charges and 0.033–0.049 s against 0.057 s at 8000; at 1e-8 0.026–0.064 s against 0.011 and
-/// 0.057 s at 4000 and 8000, 0.14 s against 0.23 s at 16 000 (benchmarks/README.md).
-inline std::size_t fmm_crossover_charges(double accuracy) {
-  return accuracy >= 1e-6 ? 5000 : std::size_t(5000.0 * std::pow(1e-6 / accuracy, 0.2));
-}
+/// requested accuracy: where the FMM's cost model (FastMultipole::modeled_seconds, a later call
+/// on uniform random charges, θ and leaf size chosen as compute() does) falls below the direct
+/// sum's N (N − 1) pairs (FastMultipole::modeled_direct_seconds). Found by bisection once per
+/// accuracy (tens of ms) and cached; about 4000 at 1e-3 … 1e-6 (benchmarks/README.md, "The FMM's
+/// cost model", which measures both sides around it).
+std::size_t fmm_crossover_charges(double accuracy);
 
 /// The solver for `params`. A periodicity with images open or shell: ImageSum (method direct or
 /// auto; the box's periodic axes as its period box). Otherwise, "auto": open — DirectSum below fmm_crossover_charges(accuracy), else
