@@ -200,9 +200,10 @@ double sampled_error(const Charges& c, const std::vector<Vec3>& field, int count
 /// charges (as in the scaling runs), requests 1e-3 … 1e-10 with the error control, 1 and 2 threads.
 /// Writes DIR/fmm_price.csv (n,threads,requested_accuracy,achieved_error,estimated_error,order,
 /// passes,seconds,first_call_seconds,near_seconds,far_seconds,modeled_near_seconds,
-/// modeled_far_seconds,parameters): seconds a later call (one pass from the last call's order),
-/// first_call_seconds the first (the cost model's choice, pilot and final passes); the measured
-/// near and far phases of the later call beside the cost model's prediction of them.
+/// modeled_far_seconds,parameters): seconds a later call (from the third on: one pass from the
+/// last call's order; the second may choose θ and the leaf again), first_call_seconds the first
+/// (the cost model's choice, pilot and final passes); the measured near and far phases of the
+/// later call beside the cost model's prediction of them.
 void fmm_price(const Options& opt) {
   const auto path = std::filesystem::path(opt.out) / "fmm_price.csv";
   std::ofstream csv = clog::bench::open_csv(path);
@@ -237,8 +238,15 @@ void fmm_price(const Options& opt) {
       for (int e = 3; e <= 10; ++e) {
         clog::bench::wait_idle_or_warn(opt.wait_idle);
         es::FastMultipole fmm({.permittivity = permittivity, .accuracy = std::pow(10.0, -e)});
-        double first = 0.0;
-        const double seconds = time_compute(fmm, c, field, &first);
+        // the first call; then one more, in which the cost model may choose again with the
+        // error constant the first measured (FastMultipole, "Cost"); then the later calls
+        std::vector<double> potential(n);
+        field.assign(n, Vec3::Zero());
+        const auto t0 = Clock::now();
+        fmm.compute(c.set(), field, potential);
+        const double first = std::chrono::duration<double>(Clock::now() - t0).count();
+        fmm.compute(c.set(), field, potential);
+        const double seconds = time_compute(fmm, c, field);
         const double err = sampled_error_all_norm(c, field, sample, exact);
         const auto st = fmm.stats();
         char params[96];

@@ -12,10 +12,13 @@ order: the Pareto front of each method); right, achieved against requested error
 y = x (points above it missed the request).
 Reads DIR/field_reuse.csv; writes DIR/field_reuse.png: wall time per evaluation for the FMM
 rebuilt each time and with the deposited cake's field reused.
-Reads DIR/fmm_price.csv; writes DIR/fmm_price.png: the FMM's price of accuracy at N = 1e5 and
-1e6, wall time against the achieved relative L2 field error (requests 1e-3 ... 1e-10 with the
-error control; later calls solid, first calls hollow; 1 and 2 threads), with the exafmm-t and
-FMM3D anchors of issue 14 (measured on this machine by the issue's author).
+Reads DIR/fmm_price.csv; writes DIR/fmm_price.png: the FMM's price of accuracy at N = 1e4, 1e5
+and 1e6, wall time against the achieved relative L2 field error (requests 1e-3 ... 1e-10 with the
+error control; later calls solid, first calls hollow; 1 and 2 threads), with exafmm-t (orders 4
+... 16) and FMM3D (eps 1e-3 ... 1e-10) measured on this machine (fmm_anchors.csv, in DIR or
+docs/results/fmm/).
+Writes DIR/fmm_vs_anchors.csv: each anchor point beside the cheapest libclog run at least as
+accurate (compare_anchors).
 """
 import os
 
@@ -102,12 +105,19 @@ def plot_accuracy(out):
     save(fig, header, 5.5, os.path.join(out, "field_accuracy.png"))
 
 
-# Issue 14's anchors on this machine, uniform random charges, field and potential:
-# (N, threads, seconds, achieved error)
-PRICE_ANCHORS = {"exafmm-t, order 8": [(1e5, 1, 0.39, 1.1e-7), (1e5, 2, 0.21, 1.1e-7), (1e6, 1, 11.2, 1.1e-7),
-                                       (1e6, 2, 6.5, 1.1e-7)],
-                 "FMM3D, eps 1e-6": [(1e5, 1, 1.48, 7.5e-8), (1e5, 2, 0.78, 7.5e-8), (1e6, 1, 17.4, 7.0e-8),
-                                     (1e6, 2, 10.1, 7.0e-8)]}
+# The anchors of issue 14 (exafmm-t and FMM3D on this machine, every accuracy, N = 1e4 ... 1e6,
+# 1 and 2 threads), measured beside libclog and committed with the results (benchmarks/README.md,
+# "The FMM against exafmm-t and FMM3D"); the copy in DIR, else the repository's.
+ANCHOR_FILE = "fmm_anchors.csv"
+REPO_RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "results", "fmm")
+
+
+def read_anchors(out):
+    for folder in (out, REPO_RESULTS):
+        rows, _ = read(os.path.join(folder, ANCHOR_FILE))
+        if rows:
+            return rows
+    return []
 
 
 def plot_price(out):
@@ -115,10 +125,12 @@ def plot_price(out):
     if not rows:
         print(f"plot_field.py: no fmm_price.csv in {out}; no price plot")
         return
+    anchors = read_anchors(out)
     sizes = sorted({int(r["n"]) for r in rows})
-    fig, axes = plt.subplots(1, len(sizes), figsize=(6 * len(sizes), 4.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(sizes), figsize=(5.5 * len(sizes), 4.8), squeeze=False)
+    colors = {1: "tab:green", 2: "tab:blue"}
     for ax, n in zip(axes[0], sizes):
-        for threads, color in ((1, "tab:green"), (2, "tab:blue")):
+        for threads, color in colors.items():
             sel = sorted((r for r in rows if int(r["n"]) == n and int(r["threads"]) == threads),
                          key=lambda r: float(r["achieved_error"]))
             if not sel:
@@ -131,17 +143,56 @@ def plot_price(out):
             for r, e in zip(sel, err):
                 ax.annotate(f"{float(r['requested_accuracy']):.0e}".replace("e-0", "e-"),
                             (e, float(r["seconds"])), fontsize=6, xytext=(3, 3), textcoords="offset points")
-        for (name, pts), marker in zip(PRICE_ANCHORS.items(), ("*", "P")):
-            for threads, color in ((1, "tab:green"), (2, "tab:blue")):
-                sel = [p for p in pts if p[0] == n and p[1] == threads]
-                ax.plot([p[3] for p in sel], [p[2] for p in sel], marker=marker, linestyle="none",
-                        markersize=11, color=color, markeredgecolor="black",
-                        label=f"{name}, {threads} thr." if sel else None)
+        for code, marker in (("exafmm-t", "*"), ("fmm3d", "P")):
+            for threads, color in colors.items():
+                sel = sorted((a for a in anchors if a["code"] == code and int(float(a["N"])) == n
+                              and int(a["threads"]) == threads and a["seconds"] not in ("", "nan")),
+                             key=lambda a: float(a["field_rel_l2_error"]))
+                if not sel:
+                    continue
+                ax.plot([float(a["field_rel_l2_error"]) for a in sel], [float(a["seconds"]) for a in sel],
+                        marker=marker, linestyle="--", linewidth=0.8, markersize=9, color=color,
+                        markeredgecolor="black", label=f"{code}, {threads} thr.")
+                for a in sel:
+                    ax.annotate(("p" if code == "exafmm-t" else "") + a["eps_or_order"],
+                                (float(a["field_rel_l2_error"]), float(a["seconds"])), fontsize=5,
+                                xytext=(3, -7), textcoords="offset points")
         ax.set_xscale("log")
         log_axes(ax, "achieved relative L2 error of E", "wall time of one evaluation (E and phi), s",
-                 f"FMM price of accuracy, N = {n:.0e} (labels: requested)", log_y=True)
+                 f"FMM price of accuracy, N = {n:.0e} (labels: request, order, eps)", log_y=True)
         ax.legend(fontsize=6)
     save(fig, header, 5.5, os.path.join(out, "fmm_price.png"))
+
+
+def compare_anchors(out):
+    """DIR/fmm_vs_anchors.csv: for every anchor point with an error in [1e-10, 1e-3], the cheapest
+    libclog run (later call, and first call) of the same N and threads whose achieved error is at
+    most the anchor's, and the ratio of the times (below 1: libclog faster)."""
+    rows, header = read(os.path.join(out, "fmm_price.csv"))
+    anchors = read_anchors(out)
+    if not rows or not anchors:
+        return
+    path = os.path.join(out, "fmm_vs_anchors.csv")
+    with open(path, "w") as f:
+        f.write(f"# {header}; anchors: {ANCHOR_FILE}\n")
+        f.write("code,n,threads,setting,anchor_seconds,anchor_error,libclog_request,libclog_error,"
+                "libclog_seconds,libclog_first_call_seconds,ratio,first_call_ratio\n")
+        for a in anchors:
+            if a["seconds"] in ("", "nan"):
+                continue
+            n, t, e = int(float(a["N"])), int(a["threads"]), float(a["field_rel_l2_error"])
+            if not 1e-10 <= e <= 1e-3:
+                continue
+            ours = [r for r in rows if int(r["n"]) == n and int(r["threads"]) == t and float(r["achieved_error"]) <= e]
+            if not ours:
+                continue
+            best = min(ours, key=lambda r: float(r["seconds"]))
+            first = min(float(r["first_call_seconds"]) for r in ours)
+            sec = float(a["seconds"])
+            f.write(f"{a['code']},{n},{t},{a['eps_or_order']},{sec:.4g},{e:.3g},{best['requested_accuracy']},"
+                    f"{float(best['achieved_error']):.3g},{float(best['seconds']):.4g},{first:.4g},"
+                    f"{float(best['seconds']) / sec:.3f},{first / sec:.3f}\n")
+    print(f"wrote {path}")
 
 
 def plot_reuse(out):
@@ -165,4 +216,5 @@ def plot_reuse(out):
 
 
 if __name__ == "__main__":
-    plot_common.main(__doc__.splitlines()[0], plot_scaling, plot_accuracy, plot_reuse, plot_price)
+    plot_common.main(__doc__.splitlines()[0], plot_scaling, plot_accuracy, plot_reuse, plot_price,
+                     compare_anchors)

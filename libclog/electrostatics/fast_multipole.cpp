@@ -116,13 +116,26 @@ constexpr double seconds_per_charge_expansion = 7.92e-10, seconds_per_cell_shift
 /// the tree and its lists: per charge, and per listed interaction (M2L and P2P)
 constexpr double seconds_per_tree_charge = 5e-9, seconds_per_listed_interaction = 4.6e-8;
 /// the direct sum (DirectSum, and the error control's sample): one ordered pair, E and φ
-/// (benchmarks/README.md, "Direct-sum kernel": 2.21e9 pairs/s)
-constexpr double seconds_per_direct_pair = 4.5e-10;
+/// (measured 3.93e-10 s at 1000 … 24 000 charges, benchmarks/README.md, "The FMM's cost model")
+constexpr double seconds_per_direct_pair = 3.93e-10;
 
 struct CostEstimate {
   double near = 0.0, far = 0.0;
+  double m2l = 0.0, p2p = 0.0;  // the (ordered) pairs of cells interacting by M2L and directly
   double total() const { return near + far; }
 };
+
+/// One M2L of slope ln θ / ln ρ at order p (its own order p' = ⌈p slope⌉).
+double m2l_seconds(double slope, int p) {
+  const double w = std::clamp(std::ceil(p * slope - 1e-9), 1.0, double(p)) + 1.0;  // p' + 1
+  return seconds_per_m2l +
+         (w >= rotation_min_order + 1 ? seconds_per_m2l_rotated * w * w * w : seconds_per_m2l_direct * w * w * w * w);
+}
+/// P2M and L2P of n charges, M2M and L2L of `cells` cells, at order p.
+double expansion_seconds(std::size_t n, std::size_t cells, int p) {
+  const double p1 = p + 1.0;
+  return seconds_per_charge_expansion * double(n) * p1 * p1 + seconds_per_cell_shift * double(cells) * p1 * p1 * p1;
+}
 
 /// The opening angles and leaf sizes the cost model chooses among (FastMultipole, "Cost"); an
 /// opening angle is a candidate where the order it needs, at the typical error constant, is at
@@ -192,7 +205,9 @@ struct FastMultipole::Tree {
   void near_field(bool spheres, bool newton, bool with_potential);
   void sample_exact(std::size_t count, bool spheres);
   double sampled_error(bool with_potential, bool sample_only) const;
-  void interact(std::uint32_t a, std::uint32_t b, double theta);
+  template <class Sink>
+  void visit(std::uint32_t a, std::uint32_t b, double theta, std::uint32_t leaf_limit, Sink& sink) const;
+  CostEstimate estimated_cost(double theta, int p, std::uint32_t leaf_limit) const;
   static void to_csr(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t cells,
                      std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& source);
 };
@@ -287,36 +302,39 @@ void FastMultipole::Tree::build(const ChargeSet& c, int leaf_size, double reuse_
   }
 }
 
-// Dual tree traversal (Dehnen 2002, Sec. 3.2): one-sided, every ordered pair of cells exactly once.
-void FastMultipole::Tree::interact(std::uint32_t a, std::uint32_t b, double theta) {
+// Dual tree traversal (Dehnen 2002, Sec. 3.2): one-sided, every ordered pair of cells exactly
+// once, each accepted pair to sink.m2l(a, b, ρ), each pair of leaves to sink.p2p(a, b). A cell
+// of at most `leaf_limit` charges counts as a leaf (0: the tree's own leaves), so that one tree
+// serves the cost model's estimates for every larger leaf size.
+template <class Sink>
+void FastMultipole::Tree::visit(std::uint32_t a, std::uint32_t b, double theta, std::uint32_t leaf_limit,
+                                Sink& sink) const {
   const Cell& A = cells[a];
   const Cell& B = cells[b];
+  const bool a_leaf = A.leaf() || A.end - A.begin <= leaf_limit, b_leaf = B.leaf() || B.end - B.begin <= leaf_limit;
   if (a == b) {
-    if (A.leaf()) {
-      p2p_pairs.emplace_back(a, a);
+    if (a_leaf) {
+      sink.p2p(a, a);
       return;
     }
     for (std::uint32_t i = A.child; i < A.child + A.children; ++i)
-      for (std::uint32_t j = A.child; j < A.child + A.children; ++j) interact(i, j, theta);
+      for (std::uint32_t j = A.child; j < A.child + A.children; ++j) visit(i, j, theta, leaf_limit, sink);
     return;
   }
   const double dx = A.center[0] - B.center[0], dy = A.center[1] - B.center[1], dz = A.center[2] - B.center[2];
-  const double sum = A.radius + B.radius;
-  if (sum * sum < theta * theta * (dx * dx + dy * dy + dz * dz)) {  // acceptance criterion
-    // the order this pair needs at order p is ⌈p ln θ / ln ρ⌉: ρ^{p'} ≤ θ^p (adaptive order; the
-    // error bound of the acceptance criterion is kept, at lower cost for well-separated pairs)
-    const double rho = std::sqrt(sum * sum / (dx * dx + dy * dy + dz * dz));
-    m2l_pairs.push_back({a, b, rho > 0.0 ? float(log_theta / std::log(rho)) : 0.0f});
+  const double sum = A.radius + B.radius, d2 = dx * dx + dy * dy + dz * dz;
+  if (sum * sum < theta * theta * d2) {  // acceptance criterion
+    sink.m2l(a, b, std::sqrt(sum * sum / d2));
     return;
   }
-  if (A.leaf() && B.leaf()) {
-    p2p_pairs.emplace_back(a, b);
+  if (a_leaf && b_leaf) {
+    sink.p2p(a, b);
     return;
   }
-  if (B.leaf() || (!A.leaf() && A.radius >= B.radius)) {
-    for (std::uint32_t i = A.child; i < A.child + A.children; ++i) interact(i, b, theta);
+  if (b_leaf || (!a_leaf && A.radius >= B.radius)) {
+    for (std::uint32_t i = A.child; i < A.child + A.children; ++i) visit(i, b, theta, leaf_limit, sink);
   } else {
-    for (std::uint32_t j = B.child; j < B.child + B.children; ++j) interact(a, j, theta);
+    for (std::uint32_t j = B.child; j < B.child + B.children; ++j) visit(a, j, theta, leaf_limit, sink);
   }
 }
 
@@ -337,7 +355,16 @@ void FastMultipole::Tree::traverse(double theta) {
   log_theta = std::log(theta);
   m2l_pairs.clear();
   p2p_pairs.clear();
-  interact(0, 0, theta);
+  // the order this pair needs at order p is ⌈p ln θ / ln ρ⌉: ρ^{p'} ≤ θ^p (adaptive order; the
+  // error bound of the acceptance criterion is kept, at lower cost for well-separated pairs)
+  struct Lists {
+    Tree& t;
+    void m2l(std::uint32_t a, std::uint32_t b, double rho) {
+      t.m2l_pairs.push_back({a, b, rho > 0.0 ? float(t.log_theta / std::log(rho)) : 0.0f});
+    }
+    void p2p(std::uint32_t a, std::uint32_t b) { t.p2p_pairs.emplace_back(a, b); }
+  } lists{*this};
+  visit(0, 0, theta, 0, lists);
   near_pairs.clear();
   near_cost.assign(1, 0.0);
   for (const auto& [a, b] : p2p_pairs)  // the traversal is symmetric: (a, b) and (b, a) both occur
@@ -384,15 +411,59 @@ void FastMultipole::Tree::assign_orders(int p) {
 CostEstimate FastMultipole::Tree::modeled_cost(int p) const {
   CostEstimate cost;
   cost.near = seconds_per_near_pair * near_cost.back() + seconds_per_leaf_pair * double(near_pairs.size());
-  double m2l = 0.0;
-  for (const float slope : m2l_slope) {  // w = p' + 1
-    const double w = std::clamp(std::ceil(p * double(slope) - 1e-9), 1.0, double(p)) + 1.0;
-    m2l += seconds_per_m2l +
-           (w >= rotation_min_order + 1 ? seconds_per_m2l_rotated * w * w * w : seconds_per_m2l_direct * w * w * w * w);
+  for (const float slope : m2l_slope) cost.far += m2l_seconds(slope, p);
+  cost.far += expansion_seconds(n, cells.size(), p);
+  return cost;
+}
+
+// The cost model's estimate at θ and order p for leaves of at most `leaf_limit` charges (0: the
+// tree's own), without making the lists: the interactions of the targets in every stride-th cell
+// of the first level with at least 512 cells (16 of them taken: the estimate then costs about a
+// thirtieth of the lists), scaled by N over their charges; on smaller trees all of them.
+CostEstimate FastMultipole::Tree::estimated_cost(double theta, int p, std::uint32_t leaf_limit) const {
+  auto count = [&](std::uint32_t c) { return cells[c].end - cells[c].begin; };
+  // the cells of the tree with leaves of at most leaf_limit charges: those whose parent is split
+  auto in_tree = [&](std::uint32_t c) { return c == 0 || count(cells[c].parent) > leaf_limit; };
+  std::size_t tree_cells = 0;
+  for (std::uint32_t c = 0; c < cells.size(); ++c) tree_cells += in_tree(c);
+  struct Counter {
+    const Tree& t;
+    double log_theta;
+    int p;
+    double pairs = 0, leaf_pairs = 0, m2l_time = 0, m2l_count = 0, p2p_count = 0;
+    void m2l(std::uint32_t, std::uint32_t, double rho) {
+      m2l_time += m2l_seconds(rho > 0.0 ? log_theta / std::log(rho) : 0.0, p);
+      ++m2l_count;
+    }
+    void p2p(std::uint32_t a, std::uint32_t b) {  // per unordered pair, as near_cost
+      const double w = a == b ? 1.0 : 0.5;
+      pairs += w * double(t.cells[a].end - t.cells[a].begin) * double(t.cells[b].end - t.cells[b].begin);
+      leaf_pairs += w;
+      ++p2p_count;
+    }
+  } counter{*this, std::log(theta), p};
+  constexpr std::size_t sampled_targets = 16;
+  double scale = 1.0;
+  bool sampled = false;
+  for (std::size_t lev = 0; lev + 1 < level_begin.size() && !sampled; ++lev) {
+    std::vector<std::uint32_t> level;
+    for (std::uint32_t c = level_begin[lev]; c < level_begin[lev + 1]; ++c)
+      if (in_tree(c)) level.push_back(c);
+    if (level.size() < 512) continue;
+    const std::size_t stride = level.size() / sampled_targets;
+    double charges = 0.0;
+    for (std::size_t k = 0; k < level.size(); k += stride) {
+      visit(level[k], 0, theta, leaf_limit, counter);
+      charges += double(count(level[k]));
+    }
+    scale = double(n) / charges;
+    sampled = true;
   }
-  const double p1 = p + 1.0;
-  cost.far = m2l + seconds_per_charge_expansion * double(n) * p1 * p1 +
-             seconds_per_cell_shift * double(cells.size()) * p1 * p1 * p1;
+  if (!sampled) visit(0, 0, theta, leaf_limit, counter);
+  CostEstimate cost;
+  cost.near = scale * (seconds_per_near_pair * counter.pairs + seconds_per_leaf_pair * counter.leaf_pairs);
+  cost.far = scale * counter.m2l_time + expansion_seconds(n, tree_cells, p);
+  cost.m2l = scale * counter.m2l_count, cost.p2p = scale * counter.p2p_count;
   return cost;
 }
 
@@ -833,7 +904,8 @@ double FastMultipole::modeled_seconds(const ChargeSet& c) {
   const double occupancy = double(n) / double(t.leaves.size());
   const int p = controlled ? order_for(error_aim * params_.accuracy, constant_for(constant_times_occupancy_, occupancy))
                            : order_;
-  const double sample = controlled ? double(std::max(std::size_t(params_.error_samples), min_sample_pairs / n + 1)) : 0.0;
+  const double sample =
+      controlled ? double(std::min(n, std::max(std::size_t(params_.error_samples), min_sample_pairs / n + 1))) : 0.0;
   const double listed = double(t.m2l_source.size() + t.p2p_source.size());
   return t.modeled_cost(p).total() + seconds_per_direct_pair * sample * double(n) +
          seconds_per_tree_charge * double(n) + seconds_per_listed_interaction * listed;
@@ -849,13 +921,24 @@ void FastMultipole::choose_tree(const ChargeSet& c) {
   const double aim = controlled ? error_aim * params_.accuracy : params_.accuracy;
   std::vector<int> leaf_sizes(std::begin(candidate_leaf_sizes), std::end(candidate_leaf_sizes));
   if (params_.leaf_size > 0) leaf_sizes = {params_.leaf_size};
+  // one tree at the smallest leaf size serves the estimates for every candidate (a cell of at
+  // most `leaf` charges counts as a leaf), then the cheapest is built with its lists
+  t.build(c, *std::min_element(leaf_sizes.begin(), leaf_sizes.end()), params_.reuse_distance);
+  struct Candidate {
+    int leaf;
+    double theta;
+    int order;
+    CostEstimate cost;
+  };
+  std::vector<Candidate> candidates;
   double best = std::numeric_limits<double>::infinity(), best_theta = theta_;
-  int best_leaf = leaf_size_, built_leaf = 0;
-  double traversed_theta = 0.0;
+  int best_leaf = leaf_size_;
   for (const int leaf : leaf_sizes) {
-    t.build(c, leaf, params_.reuse_distance);
-    built_leaf = leaf;
-    const double occupancy = double(c.position.size()) / double(t.leaves.size());
+    std::size_t leaves = 0;  // of the tree with leaves of at most `leaf` charges
+    for (const Cell& cell : t.cells)
+      leaves += (cell.leaf() || cell.end - cell.begin <= std::uint32_t(leaf)) &&
+                (&cell == &t.cells[0] || t.cells[cell.parent].end - t.cells[cell.parent].begin > std::uint32_t(leaf));
+    const double occupancy = double(c.position.size()) / double(leaves);
     const double constant = controlled ? constant_for(constant_times_occupancy_, occupancy) : error_constant(leaf);
     std::vector<double> angles;
     if (params_.opening_angle > 0.0) {
@@ -865,15 +948,21 @@ void FastMultipole::choose_tree(const ChargeSet& c) {
         if (std::log(aim / constant) / std::log(theta) <= default_max_order) angles.push_back(theta);
       if (angles.empty()) angles = {std::pow(aim / constant, 1.0 / default_max_order)};
     }
-    for (const double theta : angles) {
-      t.traverse(theta);
-      traversed_theta = theta;
-      const double cost = t.modeled_cost(order_at(aim, constant, theta)).total();
-      if (cost < best) best = cost, best_theta = theta, best_leaf = leaf;
-    }
+    for (const double theta : angles) candidates.push_back({leaf, theta, order_at(aim, constant, theta), {}});
   }
-  if (built_leaf != best_leaf) t.build(c, best_leaf, params_.reuse_distance);
-  if (built_leaf != best_leaf || traversed_theta != best_theta) t.traverse(best_theta);
+  // the estimates read the tree only: one candidate per thread
+  parallel_dynamic(candidates.size(), [&](std::size_t k) {
+    candidates[k].cost = t.estimated_cost(candidates[k].theta, candidates[k].order, std::uint32_t(candidates[k].leaf));
+  });
+  CostEstimate chosen;
+  for (const Candidate& k : candidates)
+    if (k.cost.total() < best) best = k.cost.total(), best_theta = k.theta, best_leaf = k.leaf, chosen = k.cost;
+
+  if (best_leaf != *std::min_element(leaf_sizes.begin(), leaf_sizes.end())) t.build(c, best_leaf, params_.reuse_distance);
+  // the lists at their estimated size: growing them pair by pair on a first call took five
+  // times the traversal (1e6 charges)
+  t.m2l_pairs.reserve(std::size_t(1.25 * chosen.m2l)), t.p2p_pairs.reserve(std::size_t(1.25 * chosen.p2p));
+  t.traverse(best_theta);
   const bool moved = best_theta != theta_ || best_leaf != leaf_size_;
   theta_ = best_theta, leaf_size_ = best_leaf;
   occupancy_ = double(c.position.size()) / double(t.leaves.size());
