@@ -88,8 +88,8 @@ constexpr int pilot_min_order = 5;
 constexpr std::size_t min_sample_pairs = std::size_t(1) << 23;
 constexpr double default_decay_exponent = 1.5;
 /// The constant C of error = C θ^p typical of 3-D sets at θ = 0.65 (measured 3.5e-4 … 5e-4 for
-/// 1e5 uniform charges, up to 3e-3 for Plummer and cake sets): it predicts the final order, from
-/// which the leaf size and, for fine requests, θ are chosen before the tree is built.
+/// 1e5 uniform charges, up to 3e-3 for Plummer and cake sets): the order, θ and leaf size
+/// reported before the first compute(), which chooses them by the cost model.
 constexpr double typical_error_constant = 1e-3;
 /// The cost model's error constant for a tree: C falls as the leaves grow (the near field, exact,
 /// carries more of |E|): measured C ≈ 2e-3 at 24 charges per leaf, 2.5e-4 at 195, 1.5e-4 at 300

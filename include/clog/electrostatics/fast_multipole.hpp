@@ -86,17 +86,18 @@ struct FmmParams {
 /// 1e2 … 1e4 below it on most.
 ///
 /// **Cost.** θ and the leaf size are chosen together with the order by a cost model, on the first
-/// call and whenever N has changed twofold (unless given): for each candidate leaf size (128,
-/// 512) the tree is built, for each candidate θ (0.6 … 0.85, those at which the order the
-/// request needs at the typical error constant is at most 30) the lists are made, and the modeled
-/// time of the evaluation at that order is read off the counted interactions — near pairs of
-/// charges and of leaves, each M2L at its own order p' (∝ (p'+1)³ by rotation, (p'+1)⁴ below
-/// order 10), P2M and L2P per charge (∝ (p+1)²), M2M and L2L per cell (∝ (p+1)³), with constants
-/// fitted on this project's machine (fast_multipole.cpp; within 10 % rms of the measured near
-/// and far times over θ 0.6 … 0.85, leaves 128 and 512, orders 4 … 28, 2e4 … 1e6 uniform and
-/// Plummer charges; benchmarks/README.md, "The FMM's cost model"). The cheapest is built. Octree
-/// leaves of uniform charges are quantised (1e5 charges: 24 or 195 per leaf), so near and far
-/// work are balanced through θ: large leaves with a wide angle at moderate requests. Requests
+/// call, when N has changed twofold, and once more when the first call's measured error constant
+/// differs threefold from the one assumed (unless θ and the leaf size are given): for each
+/// candidate leaf size (128, 512) and θ (0.6 … 0.85, those at which the order the request needs
+/// is at most 30; the error constant taken as C = 0.05 / (charges per leaf), then as measured)
+/// the evaluation's time is modeled from counted interactions — near pairs of charges and of
+/// leaves, each M2L at its own order p' (∝ (p'+1)³ by rotation, (p'+1)⁴ below order 10), P2M
+/// and L2P per charge (∝ (p+1)²), M2M and L2L per cell (∝ (p+1)³) — counted by a traversal of a
+/// sample of target cells on one tree, with constants fitted on this project's machine
+/// (fast_multipole.cpp; 9 % rms on the fit, 0.83 … 1.21 of the measured phases out of sample at
+/// 1e4 … 1e6 charges; benchmarks/README.md, "The FMM's cost model"). The cheapest is built.
+/// Octree leaves of uniform charges are quantised (1e5 charges: 24 or 195 per leaf), so near and
+/// far work are balanced through θ: large leaves with a wide angle at moderate requests. Requests
 /// finer than every candidate angle reaches at p = 30 take the angle that p needs. `stats()`
 /// reports the model's prediction beside the measured phases, and modeled_seconds() what "auto"
 /// compares with the direct sum. The sample's direct sum costs max(256 N, 2^23) pair
