@@ -256,15 +256,14 @@ int main(int argc, char** argv) try {
   // Step 8: the time loop. Frames at equal intervals; capture after every step.
   ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off
                                              : ProgressReporter::Mode::automatic);
-  const double frame_interval = t_end / par.frames;
-  double next_frame = sim.time();
+  RunSchedule schedule(sim.time(), {.end_time = t_end, .frames = par.frames, .tolerance = 0.5 * numerics.time_step});
   bool row_on_disk = !par.restart.empty();  // a restart's first instant is the series' last row
   while (sim.time() < t_end - 0.5 * numerics.time_step) {
-    if (sim.time() >= next_frame - 0.5 * numerics.time_step) {
+    if (schedule.frame_due(sim.time())) {
       frames.write(sim.particles(), sim.time());
       if (!row_on_disk) record();
       row_on_disk = false;
-      next_frame += frame_interval;
+      schedule.frame_written();
     }
     sim.step();
     deposited += capture_touching(sim);

@@ -41,7 +41,6 @@
 // =================================================================================================
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -359,8 +358,8 @@ int main(int argc, char** argv) try {
   // Step 5: the coupled loop; the fluid step is --fluid-step, or the gas's advective limit
   // (Courant 1/2), capped at --max-substeps particle steps.
   ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off : ProgressReporter::Mode::automatic);
-  const double frame_interval = t_end / par.frames;
-  double next_frame = sim.time();
+  RunSchedule schedule(sim.time(), {.end_time = t_end, .frames = par.frames,
+                                    .checkpoint_minutes = par.checkpoint_minutes, .tolerance = 0.5 * dt_p});
   measured.observe(sim);
   double dp = gas.pressure_drop(0), last_dt_f = 0.0;
   std::vector<Vec3> probe_force;
@@ -379,13 +378,12 @@ int main(int argc, char** argv) try {
   // --checkpoint-every minutes, and SIGINT/SIGTERM end the run after the current step with a
   // checkpoint and the command that resumes it.
   const StopRequest stop;
-  auto last_checkpoint = std::chrono::steady_clock::now();
   auto write_frames = [&] {
     particle_frames.write(sim.particles(), sim.time());
     gas_frames.write(gas, sim.time());
-    next_frame += frame_interval;
+    schedule.frame_written();
   };
-  if (sim.time() >= next_frame - 0.5 * dt_p) write_frames();
+  if (schedule.frame_due(sim.time())) write_frames();
   // After every fluid step: the deposit, N*, snapshots, ΔP, the series row, progress, checkpoints,
   // and the early ends of --stop-at-deposit and --stop-when-clogged.
   std::string stopped_early;  // why the run ended before t_end (empty: it did not)
@@ -414,11 +412,8 @@ int main(int argc, char** argv) try {
     measured.record(sim, dp);
     record();
     progress.update(sim.time(), sim.step_count());
-    if (sim.time() >= next_frame - 0.5 * dt_p && sim.time() < t_end - 0.5 * dt_p) write_frames();
-    if (std::chrono::steady_clock::now() - last_checkpoint > std::chrono::duration<double>(60 * par.checkpoint_minutes)) {
-      write_checkpoint();
-      last_checkpoint = std::chrono::steady_clock::now();
-    }
+    if (schedule.frame_due(sim.time())) write_frames();
+    if (schedule.checkpoint_due()) write_checkpoint();
     if (par.stop_at_deposit > 0 && deposited >= std::size_t(par.stop_at_deposit))
       stopped_early = fmt::format("N_dep = {} reached --stop-at-deposit {}", deposited, par.stop_at_deposit);
     else if (par.stop_when_clogged && measured.monitor().clogged())

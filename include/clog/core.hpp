@@ -18,6 +18,7 @@
 #include "clog/core/parallel.hpp"
 #include "clog/core/particle_store.hpp"
 #include "clog/core/progress.hpp"
+#include "clog/core/run_schedule.hpp"
 #include "clog/core/rng.hpp"
 #include "clog/core/serialization.hpp"
 #include "clog/core/simulation.hpp"

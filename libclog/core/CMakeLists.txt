@@ -10,6 +10,7 @@ clog_add_module(core
     outlet.cpp
     particle_store.cpp
     progress.cpp
+    run_schedule.cpp
     simulation.cpp
     stop_request.cpp
     timer_table.cpp

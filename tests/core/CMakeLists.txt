@@ -8,5 +8,6 @@ clog_add_test_suite(core
     test_neighbor_list.cpp
     test_particle_store.cpp
     test_progress.cpp
+    test_run_schedule.cpp
     test_stop_request.cpp
   LIBS clog::core)
