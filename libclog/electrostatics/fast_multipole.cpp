@@ -208,6 +208,12 @@ struct FastMultipole::Tree {
   template <class Sink>
   void visit(std::uint32_t a, std::uint32_t b, double theta, std::uint32_t leaf_limit, Sink& sink) const;
   CostEstimate estimated_cost(double theta, int p, std::uint32_t leaf_limit) const;
+  // cells of the tree whose leaves hold at most leaf_limit charges (0: the tree's own): whether
+  // cell c is one of them, and how many cells and leaves it has
+  bool in_tree(std::uint32_t c, std::uint32_t leaf_limit) const {
+    return c == 0 || cells[cells[c].parent].end - cells[cells[c].parent].begin > leaf_limit;
+  }
+  std::pair<std::size_t, std::size_t> cells_and_leaves(std::uint32_t leaf_limit) const;
   static void to_csr(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t cells,
                      std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& source);
 };
@@ -420,12 +426,14 @@ CostEstimate FastMultipole::Tree::modeled_cost(int p) const {
 // tree's own), without making the lists: the interactions of the targets in every stride-th cell
 // of the first level with at least 512 cells (16 of them taken: the estimate then costs about a
 // thirtieth of the lists), scaled by N over their charges; on smaller trees all of them.
+std::pair<std::size_t, std::size_t> FastMultipole::Tree::cells_and_leaves(std::uint32_t leaf_limit) const {
+  std::size_t in = 0, leaves_in = 0;
+  for (std::uint32_t c = 0; c < cells.size(); ++c)
+    if (in_tree(c, leaf_limit)) ++in, leaves_in += cells[c].leaf() || cells[c].end - cells[c].begin <= leaf_limit;
+  return {in, leaves_in};
+}
+
 CostEstimate FastMultipole::Tree::estimated_cost(double theta, int p, std::uint32_t leaf_limit) const {
-  auto count = [&](std::uint32_t c) { return cells[c].end - cells[c].begin; };
-  // the cells of the tree with leaves of at most leaf_limit charges: those whose parent is split
-  auto in_tree = [&](std::uint32_t c) { return c == 0 || count(cells[c].parent) > leaf_limit; };
-  std::size_t tree_cells = 0;
-  for (std::uint32_t c = 0; c < cells.size(); ++c) tree_cells += in_tree(c);
   struct Counter {
     const Tree& t;
     double log_theta;
@@ -448,13 +456,13 @@ CostEstimate FastMultipole::Tree::estimated_cost(double theta, int p, std::uint3
   for (std::size_t lev = 0; lev + 1 < level_begin.size() && !sampled; ++lev) {
     std::vector<std::uint32_t> level;
     for (std::uint32_t c = level_begin[lev]; c < level_begin[lev + 1]; ++c)
-      if (in_tree(c)) level.push_back(c);
+      if (in_tree(c, leaf_limit)) level.push_back(c);
     if (level.size() < 512) continue;
     const std::size_t stride = level.size() / sampled_targets;
     double charges = 0.0;
     for (std::size_t k = 0; k < level.size(); k += stride) {
       visit(level[k], 0, theta, leaf_limit, counter);
-      charges += double(count(level[k]));
+      charges += double(cells[level[k]].end - cells[level[k]].begin);
     }
     scale = double(n) / charges;
     sampled = true;
@@ -462,7 +470,7 @@ CostEstimate FastMultipole::Tree::estimated_cost(double theta, int p, std::uint3
   if (!sampled) visit(0, 0, theta, leaf_limit, counter);
   CostEstimate cost;
   cost.near = scale * (seconds_per_near_pair * counter.pairs + seconds_per_leaf_pair * counter.leaf_pairs);
-  cost.far = scale * counter.m2l_time + expansion_seconds(n, tree_cells, p);
+  cost.far = scale * counter.m2l_time + expansion_seconds(n, cells_and_leaves(leaf_limit).first, p);
   cost.m2l = scale * counter.m2l_count, cost.p2p = scale * counter.p2p_count;
   return cost;
 }
@@ -773,8 +781,7 @@ void FastMultipole::compute(const ChargeSet& c, std::span<Vec3> field, std::span
   if (rebuild) {
     // the opening angle and leaf size from the cost model, on the first call and when N has
     // changed twofold since the last choice; else the tree at the chosen ones
-    const bool model = params_.order == 0 && (params_.opening_angle == 0.0 || params_.leaf_size == 0);
-    if (model && (chosen_for_ == 0 || n > 2 * chosen_for_ || 2 * n < chosen_for_ || rechoose_)) {
+    if (chooses_tree() && (chosen_for_ == 0 || n > 2 * chosen_for_ || 2 * n < chosen_for_ || rechoose_)) {
       choose_tree(c);
     } else {
       t.build(c, leaf_size_, params_.reuse_distance);
@@ -894,7 +901,7 @@ double FastMultipole::modeled_seconds(const ChargeSet& c) {
       throw Error(fmt::format("FastMultipole::modeled_seconds: charge {} has a non-finite position", i));
   if (n == 0) return 0.0;
   Tree& t = *tree_;
-  if (params_.order == 0 && (params_.opening_angle == 0.0 || params_.leaf_size == 0)) {
+  if (chooses_tree()) {
     choose_tree(c);
   } else {
     t.build(c, leaf_size_, params_.reuse_distance);
@@ -911,10 +918,11 @@ double FastMultipole::modeled_seconds(const ChargeSet& c) {
          seconds_per_tree_charge * double(n) + seconds_per_listed_interaction * listed;
 }
 
-// The cost model's choice (FastMultipole, "Cost"): for each candidate leaf size a tree, for each
-// candidate opening angle its lists and the modeled time at the order that angle needs (at the
-// typical error constant); the cheapest is built. A request finer than every candidate reaches
-// at default_max_order takes the angle that order needs.
+// The cost model's choice (FastMultipole, "Cost"): for each candidate leaf size and opening angle
+// the estimated time at the order that angle needs (the error constant from the leaves' charges,
+// or as measured), on one tree at the smallest leaf size; the cheapest is built with its lists.
+// A request finer than every candidate reaches at default_max_order takes the angle that order
+// needs.
 void FastMultipole::choose_tree(const ChargeSet& c) {
   Tree& t = *tree_;
   const bool controlled = params_.error_samples > 0;
@@ -931,14 +939,8 @@ void FastMultipole::choose_tree(const ChargeSet& c) {
     CostEstimate cost;
   };
   std::vector<Candidate> candidates;
-  double best = std::numeric_limits<double>::infinity(), best_theta = theta_;
-  int best_leaf = leaf_size_;
   for (const int leaf : leaf_sizes) {
-    std::size_t leaves = 0;  // of the tree with leaves of at most `leaf` charges
-    for (const Cell& cell : t.cells)
-      leaves += (cell.leaf() || cell.end - cell.begin <= std::uint32_t(leaf)) &&
-                (&cell == &t.cells[0] || t.cells[cell.parent].end - t.cells[cell.parent].begin > std::uint32_t(leaf));
-    const double occupancy = double(c.position.size()) / double(leaves);
+    const double occupancy = double(c.position.size()) / double(t.cells_and_leaves(std::uint32_t(leaf)).second);
     const double constant = controlled ? constant_for(constant_times_occupancy_, occupancy) : error_constant(leaf);
     std::vector<double> angles;
     if (params_.opening_angle > 0.0) {
@@ -954,14 +956,15 @@ void FastMultipole::choose_tree(const ChargeSet& c) {
   parallel_dynamic(candidates.size(), [&](std::size_t k) {
     candidates[k].cost = t.estimated_cost(candidates[k].theta, candidates[k].order, std::uint32_t(candidates[k].leaf));
   });
-  CostEstimate chosen;
-  for (const Candidate& k : candidates)
-    if (k.cost.total() < best) best = k.cost.total(), best_theta = k.theta, best_leaf = k.leaf, chosen = k.cost;
-
+  const Candidate& best = *std::min_element(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.cost.total() < b.cost.total();
+  });
+  const double best_theta = best.theta;
+  const int best_leaf = best.leaf;
   if (best_leaf != *std::min_element(leaf_sizes.begin(), leaf_sizes.end())) t.build(c, best_leaf, params_.reuse_distance);
   // the lists at their estimated size: growing them pair by pair on a first call took five
   // times the traversal (1e6 charges)
-  t.m2l_pairs.reserve(std::size_t(1.25 * chosen.m2l)), t.p2p_pairs.reserve(std::size_t(1.25 * chosen.p2p));
+  t.m2l_pairs.reserve(std::size_t(1.25 * best.cost.m2l)), t.p2p_pairs.reserve(std::size_t(1.25 * best.cost.p2p));
   t.traverse(best_theta);
   const bool moved = best_theta != theta_ || best_leaf != leaf_size_;
   theta_ = best_theta, leaf_size_ = best_leaf;

@@ -183,6 +183,7 @@ class FastMultipole final : public FieldSolver {
   bool constant_measured_ = false, rechoose_ = false;
   int order_for(double error, double constant) const;  // ⌈ln(error / C) / ln θ⌉ in [1, 40]
   void choose_tree(const ChargeSet& charges);         // θ and the leaf size by the cost model; builds the tree
+  bool chooses_tree() const { return params_.order == 0 && (params_.opening_angle == 0.0 || params_.leaf_size == 0); }
   std::unique_ptr<Tree> tree_;
   Stats stats_;
 };
