@@ -28,7 +28,7 @@
 /// x), reference SlabEwald with classic Ewald at 1e-12; slab_ewald and slab_pme at 1e-2 ... 1e-10.
 /// achieved_error = ||E - E_ref||_2 / ||E_ref||_2 over all charges, seconds as above, 1 thread.
 ///
-/// FMM price of accuracy at the anchors' sizes (fmm_price): N = 1e5 and 1e6, requests 1e-3 …
+/// FMM price of accuracy at the anchors' sizes (fmm_price): N = 1e4, 1e5 and 1e6, requests 1e-3 …
 /// 1e-10, 1 and 2 threads; see fmm_price().
 ///
 /// The "auto" crossover with the direct sum (fmm_crossover): see fmm_crossover().
