@@ -215,7 +215,7 @@ int main(int argc, char** argv) try {
   sim.add_effect<SoftRepulsion>(drag_scale / (0.05 * rp));
   // The time step: 90% of the smallest stable step the effects report for a particle of the
   // injected kind (Simulation::choose_time_steps).
-  sim.choose_time_steps({.radius = rp, .density = par.particle_density});
+  const double dt = sim.choose_time_steps({.radius = rp, .density = par.particle_density});
 
   // Step 6: the inlet — particles enter at x = r_p with the gas velocity.
   InletParams inlet;
@@ -251,14 +251,14 @@ int main(int argc, char** argv) try {
   fmt::print("Example 01: frozen capture, X×Y×Z = 300×30×40 r_p, r_p = {:.3g} m, r_f = {:.3g} m\n",
              rp, par.fiber_radius());
   fmt::print("  t_end = {} r_f/U0 = {:.4g} s in {} steps of {:.4g} s\n", par.t_end_tilde, t_end,
-             std::llround((t_end - sim.time()) / numerics.time_step), numerics.time_step);
+             std::llround((t_end - sim.time()) / dt), dt);
 
   // Step 8: the time loop. Frames at equal intervals; capture after every step.
   ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off
                                              : ProgressReporter::Mode::automatic);
-  RunSchedule schedule(sim.time(), {.end_time = t_end, .frames = par.frames, .tolerance = 0.5 * numerics.time_step});
+  RunSchedule schedule(sim.time(), {.end_time = t_end, .frames = par.frames, .tolerance = 0.5 * dt});
   bool row_on_disk = !par.restart.empty();  // a restart's first instant is the series' last row
-  while (sim.time() < t_end - 0.5 * numerics.time_step) {
+  while (sim.time() < t_end - 0.5 * dt) {
     if (schedule.frame_due(sim.time())) {
       frames.write(sim.particles(), sim.time());
       if (!row_on_disk) record();
