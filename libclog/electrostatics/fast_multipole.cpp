@@ -1,6 +1,7 @@
 #include "clog/electrostatics/fast_multipole.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -125,11 +126,13 @@ struct CostEstimate {
   double total() const { return near + far; }
 };
 
-/// One M2L of slope ln θ / ln ρ at order p (its own order p' = ⌈p slope⌉).
-double m2l_seconds(double slope, int p) {
-  const double w = std::clamp(std::ceil(p * slope - 1e-9), 1.0, double(p)) + 1.0;  // p' + 1
+/// The order p' = ⌈p slope⌉ in [1, p] of an M2L of slope ln θ / ln ρ at order p: ρ^{p'} ≤ θ^p.
+int own_order(double slope, int p) { return std::clamp(int(std::ceil(p * slope - 1e-9)), 1, p); }
+/// One M2L at its own order p'.
+double m2l_seconds(int own) {
+  const double w = own + 1.0;
   return seconds_per_m2l +
-         (w >= rotation_min_order + 1 ? seconds_per_m2l_rotated * w * w * w : seconds_per_m2l_direct * w * w * w * w);
+         (own >= rotation_min_order ? seconds_per_m2l_rotated * w * w * w : seconds_per_m2l_direct * w * w * w * w);
 }
 /// P2M and L2P of n charges, M2M and L2L of `cells` cells, at order p.
 double expansion_seconds(std::size_t n, std::size_t cells, int p) {
@@ -177,6 +180,8 @@ struct FastMultipole::Tree {
   // slope, hence by p' at any p), and the orders at the current p.
   std::vector<float> m2l_slope;
   std::vector<std::uint8_t> m2l_order;
+  std::array<std::size_t, detail::max_expansion_order + 1> m2l_order_count{};  // M2L per own order
+  int counted_order = 0;  // the p of m2l_order and m2l_order_count (0: none since the lists)
   struct M2lPair {
     std::uint32_t target, source;
     float slope;
@@ -200,7 +205,7 @@ struct FastMultipole::Tree {
   void build(const ChargeSet& c, int leaf_size, double reuse_distance);
   void traverse(double theta);
   void assign_orders(int p);
-  CostEstimate modeled_cost(int p) const;
+  CostEstimate modeled_cost(int p);  // assign_orders(p) first when the orders are of another p
   void far_field(int p, bool sample_only);
   void near_field(bool spheres, bool newton, bool with_potential);
   void sample_exact(std::size_t count, bool spheres);
@@ -359,6 +364,7 @@ void FastMultipole::Tree::to_csr(std::vector<std::pair<std::uint32_t, std::uint3
 
 void FastMultipole::Tree::traverse(double theta) {
   log_theta = std::log(theta);
+  counted_order = 0;
   m2l_pairs.clear();
   p2p_pairs.clear();
   // the order this pair needs at order p is ⌈p ln θ / ln ρ⌉: ρ^{p'} ≤ θ^p (adaptive order; the
@@ -407,17 +413,22 @@ void FastMultipole::Tree::traverse(double theta) {
 
 void FastMultipole::Tree::assign_orders(int p) {
   m2l_order.resize(m2l_slope.size());
-  for (std::size_t k = 0; k < m2l_slope.size(); ++k)
-    m2l_order[k] = std::uint8_t(std::clamp(int(std::ceil(p * double(m2l_slope[k]) - 1e-9)), 1, p));
+  m2l_order_count.fill(0);
+  for (std::size_t k = 0; k < m2l_slope.size(); ++k) {
+    m2l_order[k] = std::uint8_t(own_order(m2l_slope[k], p));
+    ++m2l_order_count[m2l_order[k]];
+  }
+  counted_order = p;
 }
 
 // The cost model's seconds of an evaluation at order p with the current lists (near field, far
-// field): the pairs counted in near_cost, each M2L at its own order p' (assign_orders), the
-// expansions of every charge and the shifts of every cell.
-CostEstimate FastMultipole::Tree::modeled_cost(int p) const {
+// field): the pairs counted in near_cost, the M2L at their own orders (counted by assign_orders
+// at p), the expansions of every charge and the shifts of every cell.
+CostEstimate FastMultipole::Tree::modeled_cost(int p) {
+  if (counted_order != p) assign_orders(p);
   CostEstimate cost;
   cost.near = seconds_per_near_pair * near_cost.back() + seconds_per_leaf_pair * double(near_pairs.size());
-  for (const float slope : m2l_slope) cost.far += m2l_seconds(slope, p);
+  for (int own = 1; own <= p; ++own) cost.far += double(m2l_order_count[std::size_t(own)]) * m2l_seconds(own);
   cost.far += expansion_seconds(n, cells.size(), p);
   return cost;
 }
@@ -440,7 +451,7 @@ CostEstimate FastMultipole::Tree::estimated_cost(double theta, int p, std::uint3
     int p;
     double pairs = 0, leaf_pairs = 0, m2l_time = 0, m2l_count = 0, p2p_count = 0;
     void m2l(std::uint32_t, std::uint32_t, double rho) {
-      m2l_time += m2l_seconds(rho > 0.0 ? log_theta / std::log(rho) : 0.0, p);
+      m2l_time += m2l_seconds(own_order(rho > 0.0 ? log_theta / std::log(rho) : 0.0, p));
       ++m2l_count;
     }
     void p2p(std::uint32_t a, std::uint32_t b) {  // per unordered pair, as near_cost
