@@ -13,6 +13,11 @@ common=(--quiet --grid-spacing 2 --seed 3)
 "$exe" "${common[@]}" --t-end 1 --frames 1 --output "$dir/restarted" > "$dir/first.log" 2>&1
 "$exe" "${common[@]}" --t-end 2 --frames 2 --output "$dir/restarted" --restart "$dir/restarted/final.ckpt" \
   > "$dir/second.log" 2>&1
+# The summary's step count times the step is the window (within one step): "t_end = 2 r_f/U0 =
+# <s> s in <n> steps of <dt> s".
+read -r t_end n dt < <(sed -n 's/.*r_f\/U0 = \([^ ]*\) s in \([0-9]*\) steps of \([^ ]*\) s.*/\1 \2 \3/p' "$dir/straight.log")
+awk -v t="${t_end:-0}" -v n="${n:-0}" -v h="${dt:-0}" 'BEGIN { exit !(h > 0 && n >= 1 && (n * h - t) ^ 2 <= h * h) }' ||
+  { echo "FAIL: the summary's steps do not make the window: $(grep 'steps of' "$dir/straight.log")"; exit 1; }
 rows=$(grep -vc '^#' "$dir/straight/series.csv")
 (( rows > 3 )) || { echo "FAIL: the straight run's series has only $rows lines"; exit 1; }
 cmp "$dir/straight/series.csv" "$dir/restarted/series.csv" ||
