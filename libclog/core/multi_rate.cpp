@@ -308,8 +308,10 @@ void Simulation::substep_two_levels(double dt, const SubstepPlan& plan) {
   for (std::uint32_t i : members_) fine_[i] = need_[i] < H;
   const CollisionSet fine{members_, member_, member_version_ + 2, fine_, PairGroup::fine};
   const CollisionSet coarse{members_, member_, member_version_ + 2, fine_, PairGroup::coarse};
-  coarse_force_.resize(count);
-  coarse_torque_.resize(count);
+  // Zero-filled: Eigen leaves a new Vec3 uninitialised, and the effects' finiteness check reads
+  // the whole sink, members or not (garbage there stopped a restarted run as "non-finite torque").
+  coarse_force_.resize(count, Vec3::Zero());
+  coarse_torque_.resize(count, Vec3::Zero());
   const ForceSink coarse_sink{coarse_force_, coarse_torque_};
   const auto Ff = particles_.collision_force();
   const auto Mf = particles_.collision_torque();
