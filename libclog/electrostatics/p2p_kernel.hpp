@@ -1,8 +1,11 @@
 #pragma once
 // Internal: the particle-to-particle Coulomb kernel shared by the direct sum and the FMM near
-// field (structure of arrays, vectorised; AVX-512 chosen at run time, a portable path otherwise).
+// field (structure of arrays, vectorised; AVX-512 or AVX2 chosen at run time, a portable path otherwise).
 
 #include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace clog::electrostatics::detail {
 
@@ -56,7 +59,16 @@ struct SumArrays {
 void p2p_mutual(const TargetArrays& a, const double* a_q, std::size_t na, const SourceArrays& b,
                 const SumArrays& b_sums, std::size_t nb, bool newton = false);
 
-/// Which implementation p2p runs on this CPU ("avx512" or "portable").
+/// Which implementation the kernels run ("avx512", "avx2" or "portable"): the best this CPU has,
+/// unless a test forced another.
 const char* p2p_implementation();
+
+/// The implementations this CPU can run, from "portable" up (for tests and benchmarks).
+std::vector<std::string> p2p_available_implementations();
+
+/// For tests and benchmarks: run `name` (one of p2p_available_implementations(); throws
+/// otherwise) until called again; "" restores the best. Process-wide, not thread-safe against
+/// kernels running at that moment.
+void force_p2p_implementation(std::string_view name);
 
 }  // namespace clog::electrostatics::detail
