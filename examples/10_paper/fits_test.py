@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""fits.py recovers known parameters from synthetic data, and its errors are honest.
+"""fits.py recovers known parameters from synthetic data, and its errors are honest; and the
+clogging criterion applied afterwards to a series (kappa_series.clogs_within) on a synthetic one.
 
 For each fit: the paper's parameters, Gaussian noise of a known sigma (fixed seeds), a fit with that
 sigma; then one realization lies within 3 sigma of the truth, the pulls (fitted - true)/error over
@@ -115,6 +116,20 @@ for what, argument, call in BAD:
     except ValueError as error:
         check(f"bad input, {what}", re.search(rf"\b{argument}\b", str(error)) is not None,
               f"ValueError: {error}")
+
+# The clogging criterion judged afterwards on a series (kappa_series.clogs_within): rows 0.5 t~
+# apart, passages at t~ = 1, 2, 3 and none to the end at 15.5; the span without a passage is
+# counted from the last row before the last passage (2.5): 13 t~. A series without any passage
+# never clogs.
+import kappa_series  # noqa: E402  (after the fits' checks: it imports the campaign engine)
+times = np.arange(0.0, 16.0, 0.5)
+passed = np.searchsorted([1.0, 2.0, 3.0], times, side="right")  # N* after each passage
+series = [{"time_tilde": t, "passed_constriction": n} for t, n in zip(times, passed)]
+for window, expected in ((10.0, True), (13.0, True), (13.5, False)):
+    check(f"clogging window {window:g} t~ afterwards on a series", kappa_series.clogs_within(series, window) == expected,
+          f"N* constant after the row at t~ = 2.5 until 15.5: expected {expected}")
+check("no clog without a passage", not kappa_series.clogs_within([dict(r, passed_constriction=0) for r in series], 1.0),
+      "N* = 0 for 15.5 t~")
 
 print(f"{len(failures)} of the checks failed" if failures else "all checks passed",
       f"({time.perf_counter() - start:.1f} s)")

@@ -176,7 +176,58 @@ def kappa_plot(out, runs, plt, quick=False):
               "Figs. 3-4: per size, the bracket of the transition (kappa_below: the largest kappa_q with a clogged run "
               "below kappa_crit, where no run clogs) and the fit of Fig. 3(b)")
     phase_plot(out, phase, rows_n, plt)
-    print(f"fig3: wrote fig3a, fig3b, fig4 (.png/.csv) and fig3_numbers.csv in {out}")
+    criterion_sensitivity(out, done, radii)
+    print(f"fig3: wrote fig3a, fig3b, fig4 (.png/.csv), fig3_numbers.csv and fig3_criterion.csv in {out}")
+
+
+CRITERION_WINDOWS = (2.5, 5.0, 10.0)  # t~ without a passage through the gap; 10 is the runs' --clog-window
+
+
+def clogs_within(series, window, t_end=120.0):
+    """Whether the run's N* (passed_constriction) stays constant for `window` t~ at some point before
+    t_end, from its thinned series (rows 0.5 t~ apart): the --clog-window rule applied afterwards,
+    each span of constant N* counted from the last row before it (the passage lies within the 0.5 t~
+    after it; so counted, the window-10 verdicts reproduce the runs' own but for a run whose series
+    is cut short). A run stopped by --stop-when-clogged ends 10 t~ after its last passage, so
+    windows up to 10 can be judged on every run, longer ones only on runs that went on."""
+    rows = [(float(r["time_tilde"]), float(r["passed_constriction"])) for r in series if float(r["time_tilde"]) <= t_end + 1e-9]
+    before = None  # the last row before the current span of constant N* (none before a first passage)
+    for i, (t, n) in enumerate(rows):
+        if i > 0 and n != rows[i - 1][1]:
+            before = i - 1
+        if before is not None and t - rows[before][0] >= window - 1e-9:
+            return True
+    return False
+
+
+def criterion_sensitivity(out, done, radii):
+    """fig3_criterion.csv: per size and clogging window, the seeds clogged per kappa_q and the
+    bracket of kappa_q,crit by the paper's definition (empty where nothing clogs, or where the
+    largest kappa_q still clogs); the rows of window 10 should agree with the runs' own verdicts
+    (a mismatch is printed)."""
+    rows = []
+    for r in radii:
+        for window in CRITERION_WINDOWS:
+            clogged = {}
+            for s in done.values():
+                if s["particle_radius_um"] != r:
+                    continue
+                c = clogs_within(s["series"], window)
+                if window == 10.0 and c != bool(s["clogged"]):
+                    print(f"fig3: {s['run_id']}: the series' window-10 verdict {c} differs from the run's {s['clogged']}")
+                n, k = clogged.get(s["kappa_q"], (0, 0))
+                clogged[s["kappa_q"]] = (n + c, k + 1)
+            kappas = sorted(clogged)
+            crit = next((k for k in kappas if all(clogged[j][0] == 0 for j in kappas if j >= k)), None)
+            below = max((k for k in kappas if clogged[k][0] and (crit is None or k < crit)), default=None)
+            if below is None:
+                crit = None  # no run clogs: kappa_q,crit is not defined on this window
+            rows.append([f"{r:g}", f"{window:g}", "" if below is None else f"{below:g}", "" if crit is None else f"{crit:g}",
+                         " ".join(f"{k:g}:{clogged[k][0]}/{clogged[k][1]}" for k in kappas)])
+    write_csv(Path(out) / "fig3_criterion.csv", ["particle_radius_um", "clog_window_tilde", "kappa_below", "kappa_crit",
+                                                 "clogged_of_seeds"], rows,
+              "kappa_q,crit against the clogging criterion's window (t~ without a passage through the gap, within "
+              "t~ = 120), judged afterwards on each run's series (0.5 t~ resolution)")
 
 
 def clean_p0_star(done, radius_um):
