@@ -36,7 +36,7 @@
 //        [--frames 24] [--seed 1] [--output out/08_clogging] [--restart FILE] [--quiet]
 //        [--particle-radius 1] [--adhesion-parameter AD] [--snapshots N,N,...] [--kernel-width 3]
 //        [--one-way] [--explain-permeability] [--checkpoint-every 10] [--overwrite]
-//        [--stepping multi-rate] [--fluid-step 0.05] [--particle-step N] [--collision-step adaptive]
+//        [--stepping multi-rate] [--fluid-step 0.05] [--particle-step N] [--collision-step two-level]
 //        [--oscillation-steps 20] [--rest-speed 1e-3] [--rest-force 0.05]
 // =================================================================================================
 
@@ -92,7 +92,7 @@ struct Parameters {
   double fluid_step_tilde = 0.05;             // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit; README)
   double gas_tolerance = 1e-6;                // --gas-tolerance: relative residual of a gas step's linear solves
   bool adaptive_collision_step = true;        // --collision-step two-level or adaptive (from the pairs' speeds), or fixed
-  bool two_level_substeps = false;            // --collision-step two-level: impacts apart from the settled contacts
+  bool two_level_substeps = true;             // --collision-step two-level: impacts apart from the settled contacts
   double oscillation_steps = 20.0;            // --oscillation-steps: adaptive sub-steps per contact oscillation period
   double rest_speed_in_U0 = 1e-3;             // multi-rate: a calm particle is slower than this × U0
   double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
@@ -136,7 +136,7 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--particle-step", p.particle_step_in_collision, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
   cli.add("--fluid-step", p.fluid_step_tilde, "fluid step in r_f / U0 (0: the gas's Courant limit)").range(0.0, 1.0);
   cli.add("--gas-tolerance", p.gas_tolerance, "relative residual of each linear solve of a gas step").range(1e-12, 1e-3);
-  std::string collision_step = "adaptive";
+  std::string collision_step = "two-level";
   cli.add("--collision-step", collision_step, "collision sub-steps from the pairs' speeds in two groups or one, or fixed")
       .choices({"two-level", "adaptive", "fixed"});
   cli.add("--oscillation-steps", p.oscillation_steps, "adaptive: sub-steps per oscillation period of a contact").range(4.0, 1000.0);
