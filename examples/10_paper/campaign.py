@@ -139,9 +139,10 @@ class Campaign:
             os.replace(temporary, checkpoint)
         resumed = checkpoint.exists() and (folder / "run.txt").exists()
         command += ["--restart", str(checkpoint)] if resumed else ["--overwrite"]
-        if resumed and "gas_tolerance" not in (folder / "run.txt").read_text():
+        identity = (folder / "run.txt").read_text() if resumed else ""
+        if resumed and "gas_tolerance" not in identity:
             command += ["--gas-tolerance", "1e-8"]  # begun before the option existed: continue as it began
-        if resumed and "two_level_substeps" not in (folder / "run.txt").read_text():
+        if resumed and "two_level_substeps" not in identity:
             command += ["--collision-step", "adaptive"]  # begun under one level (before it was example 08's default)
         self.record(run, "running")
         print(f"[campaign] {'resume' if resumed else 'start '} {run.run_id}", flush=True)

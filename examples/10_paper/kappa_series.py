@@ -58,11 +58,17 @@ def transition(done, radius_um):
         p = points.setdefault(s["kappa_q"], {"seeds": 0, "clogged": [], "open": []})
         p["seeds"] += 1
         (p["clogged"] if s["clogged"] else p["open"]).append(s["n_star_at_clog"] if s["clogged"] else s["n_star"])
-    kappas = sorted(points)
-    crit = next((k for k in kappas if not points[k]["clogged"] and all(not points[j]["clogged"] for j in kappas if j > k)),
-                None)
-    below = max((k for k in kappas if points[k]["clogged"] and (crit is None or k < crit)), default=None)
+    below, crit = bracket({k: len(p["clogged"]) for k, p in points.items()})
     return points, below, crit
+
+
+def bracket(clogged):
+    """The paper's kappa_q,crit from {kappa_q: seeds clogged}: the smallest kappa_q from which on no
+    run clogs, and the largest kappa_q below it at which some run clogs (None where there is none)."""
+    kappas = sorted(clogged)
+    crit = next((k for k in kappas if all(clogged[j] == 0 for j in kappas if j >= k)), None)
+    below = max((k for k in kappas if clogged[k] and (crit is None or k < crit)), default=None)
+    return below, crit
 
 
 def penetration_drop_data(points, crit):
@@ -218,8 +224,7 @@ def criterion_sensitivity(out, done, radii):
                 n, k = clogged.get(s["kappa_q"], (0, 0))
                 clogged[s["kappa_q"]] = (n + c, k + 1)
             kappas = sorted(clogged)
-            crit = next((k for k in kappas if all(clogged[j][0] == 0 for j in kappas if j >= k)), None)
-            below = max((k for k in kappas if clogged[k][0] and (crit is None or k < crit)), default=None)
+            below, crit = bracket({k: clogged[k][0] for k in kappas})
             if below is None:
                 crit = None  # no run clogs: kappa_q,crit is not defined on this window
             rows.append([f"{r:g}", f"{window:g}", "" if below is None else f"{below:g}", "" if crit is None else f"{crit:g}",

@@ -64,8 +64,8 @@ struct MultiRateParams {
   /// With adaptive_collision_step: split a particle step into a fine and a coarse sub-step group
   /// when that evaluates fewer pairs (the file comment's "Two levels"); false: one level. Off by
   /// default here (example 08 turns it on, checked against one level on the scene:
-  /// docs/reproduction.md, "Stepping"): the coarse pairs resolve their own oscillation but not the pulse an impact sends
-  /// through them (tests/contact/test_multi_rate.cpp, "two-level sub-steps converge ...": the
+  /// docs/reproduction.md, "Stepping"): the coarse pairs resolve their own oscillation but not
+  /// the pulse an impact sends through them (tests/contact/test_multi_rate.cpp, "two-level sub-steps converge ...": the
   /// rearrangement of a struck layer is off by about itself at 20 sub-steps per oscillation, and
   /// converges as the coarse step's square); the clogging scene's k/k0 moved by 5e-7 in 2 t̃ for
   /// 26 % less contact time (benchmarks/README.md, "Collision sub-steps").
