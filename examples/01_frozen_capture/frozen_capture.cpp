@@ -227,25 +227,22 @@ int main(int argc, char** argv) try {
   inlet.seed = par.seed;
   sim.set_inlet(inlet, 20);
 
-  if (!par.restart.empty()) io::read_checkpoint(par.restart, sim);
-
-  // Step 7: outputs — ParaView series, a CSV time series, and a final checkpoint.
+  // Step 7: outputs — ParaView frames, a CSV row at each frame, a checkpoint at the end and on
+  // SIGINT/SIGTERM (io::RunRecorder).
   const double t_end = par.t_end_tilde * par.time_unit();
-  io::ParticleSeriesWriter frames(par.output, "particles");
-  io::CsvSeries series(par.output + "/series.csv",
-                       {"time_s", "time_tilde", "particles", "deposited", "passed", "injected"},
-                       fmt::format("libclog example 01 (frozen capture); phi = {}, seed = {}",
-                                   par.volume_fraction, par.seed));
-  if (!par.restart.empty()) {  // continue the series of the run that wrote the checkpoint
-    frames.resume_before(sim.time());
-    series.resume_at(sim.time());
-  }
+  io::RunRecorder recorder({.folder = par.output, .program = "clog_frozen_capture",
+                            .columns = {"time_s", "time_tilde", "particles", "deposited", "passed", "injected"},
+                            .comment = fmt::format("libclog example 01 (frozen capture); phi = {}, seed = {}",
+                                                   par.volume_fraction, par.seed),
+                            .end_time = t_end, .frames = par.frames, .tolerance = 0.5 * dt, .quiet = par.quiet,
+                            .time_name = "t~", .time_unit = par.time_unit()},
+                           sim, nullptr);
+  if (!par.restart.empty()) recorder.restart(par.restart);  // the series continues from its instant
   std::size_t deposited = 0;
   for (auto f : sim.particles().flags()) deposited += (f & flag_deposited) != 0;
   auto record = [&] {
-    series.add_row({sim.time(), sim.time() / par.time_unit(), double(sim.particles().size()),
-                    double(deposited), double(sim.outlet().count(axis_x, 1)),
-                    double(sim.inlet()->injected_count())});
+    recorder.add_row({sim.time(), sim.time() / par.time_unit(), double(sim.particles().size()), double(deposited),
+                      double(sim.outlet().count(axis_x, 1)), double(sim.inlet()->injected_count())});
   };
 
   fmt::print("Example 01: frozen capture, X×Y×Z = 300×30×40 r_p, r_p = {:.3g} m, r_f = {:.3g} m\n",
@@ -253,33 +250,22 @@ int main(int argc, char** argv) try {
   fmt::print("  t_end = {} r_f/U0 = {:.4g} s in {} steps of {:.4g} s\n", par.t_end_tilde, t_end,
              std::llround((t_end - sim.time()) / dt), dt);
 
-  // Step 8: the time loop. Frames at equal intervals; capture after every step.
-  ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off
-                                             : ProgressReporter::Mode::automatic);
-  RunSchedule schedule(sim.time(), {.end_time = t_end, .frames = par.frames, .tolerance = 0.5 * dt});
-  bool row_on_disk = !par.restart.empty();  // a restart's first instant is the series' last row
+  // Step 8: the time loop; capture after every step.
+  if (!recorder.restarted()) record();  // the row of t = 0 (a restart has its checkpoint's row)
+  recorder.begin();
   while (sim.time() < t_end - 0.5 * dt) {
-    if (schedule.frame_due(sim.time())) {
-      frames.write(sim.particles(), sim.time());
-      if (!row_on_disk) record();
-      row_on_disk = false;
-      schedule.frame_written();
-    }
     sim.step();
     deposited += capture_touching(sim);
-    progress.update(sim.time(), sim.step_count());
+    if (recorder.frame_due()) record();
+    if (!recorder.advance()) return recorder.stop();
   }
-  progress.finish(sim.time(), sim.step_count());
-  frames.write(sim.particles(), sim.time());
   record();
-  series.flush();
-  io::write_checkpoint(par.output + "/final.ckpt", sim);
+  recorder.finish();
 
   fmt::print("  injected {}, deposited {}, passed the outlet {}, in the domain {}\n",
              sim.inlet()->injected_count(), deposited, sim.outlet().count(axis_x, 1),
              sim.particles().size());
-  fmt::print("  wrote {} ({} frames), {}, {}/final.ckpt\n", frames.collection_path().string(),
-             frames.frame_count(), series.path().string(), par.output);
+  fmt::print("  {}\n", recorder.summary());
   fmt::print("  neighbour list: {} builds\n", sim.neighbors()->build_count());
   fmt::print("\nTiming:\n{}", sim.timers().format());
   return 0;

@@ -22,7 +22,8 @@
 //      before --clog-window without one), with the deposit identified as the slow particles
 //      connected to the fiber through contacts;
 //   5. ParaView output of particles (.vtp) and gas (.vti) as .pvd series, a CSV time series, a
-//      restart file holding particles and gas, progress, and the timing table of every stage;
+//      restart file holding particles, gas and the measurements, progress and a clean stop on
+//      SIGINT (io::RunRecorder), and the timing table of every stage;
 //   6. the schedule: coupling::CoupledSimulation runs the fluid steps, each sub-stepped by the
 //      particles at their own rates (clog/core/multi_rate.hpp), and this driver observes it.
 //
@@ -298,16 +299,6 @@ int main(int argc, char** argv) try {
   coupling::CoupledSimulation runner(
       gas, sim, sampler, drag_effect, {.kernel_half_width = par.kernel_in_rp * rp, .two_way = par.two_way},
       {.fluid_step = par.fluid_step_tilde * par.time_unit(), .max_substeps = par.max_substeps});
-  std::vector<std::byte> driver_state;  // the measurements' state at the checkpoint (below)
-  if (!par.restart.empty()) {
-    io::read_checkpoint(par.restart, sim, gas, driver_state);  // particles and gas as the run left them
-    sampler->refresh();
-    fmt::print("  restarted from {} at t~ = {:.3f} with {} particles\n", par.restart, sim.time() / par.time_unit(),
-               sim.particles().size());
-    runner.coupling().resume_deposit();  // the gas fractions came with the checkpoint
-  } else {
-    runner.coupling().update_gas_fraction();
-  }
 
   // Step 4: measurements and output. N* counts the particles through the gap between the fiber
   // and its image (the plane of the fiber axis); the pore is clogged at the last such passage
@@ -315,39 +306,35 @@ int main(int argc, char** argv) try {
   analysis::PoreClogging measured(sim, {.constriction_x = axis[0], .clean_pressure_drop = dp0, .gas_viscosity = par.mu,
                                         .inlet_velocity = par.U0, .clog_window = par.clog_window_tilde * par.time_unit(),
                                         .deposit_speed = 0.01 * par.U0});
-  io::ParticleSeriesWriter particle_frames(par.output, "particles");
-  io::GasSeriesWriter gas_frames(par.output, "gas");
-  io::CsvSeries series(par.output + "/series.csv",
-                       {"time_s", "time_tilde", "k_over_k0", "pressure_drop_pa", "deposited", "passed_constriction",
-                        "passed_outlet", "injected", "in_domain", "fluid_step_s", "drag_share_deposit",
-                        "drag_share_on_fiber", "drag_share_free"},
-                       fmt::format("libclog example 08 (clogging scene); kappa_q = {}, gamma = {}, phi = {}, seed = {}, "
-                                   "h = {} r_p, fiber_x = {} r_p, coulomb_refresh = {}, dP0 = {:.6g} Pa",
-                                   par.kappa_q, par.surface_energy, par.volume_fraction, par.seed,
-                                   par.grid_spacing_in_rp, par.fiber_x_in_rp, par.coulomb_refresh, dp0));
   std::size_t next_snapshot = 0;  // the next entry of --snapshots to write
-  if (!par.restart.empty()) {  // the run continues: its series, frames and measurements
-    particle_frames.resume_before(sim.time());
-    gas_frames.resume_before(sim.time());
-    series.resume_at(sim.time());
-    if (driver_state.empty())
-      throw Error(fmt::format("--restart: '{}' holds no measurements of example 08 (a checkpoint of another driver?)",
-                              par.restart));
-    BinaryReader in(driver_state);
-    in.expect_tag("example 08");
-    measured.load(in);
-    next_snapshot = in.read<std::uint64_t>();
-  }
-  // The state a restart needs beyond the particles and the gas, in the same checkpoint file.
-  const std::string checkpoint = par.output + "/final.ckpt";
-  auto write_checkpoint = [&] {
-    BinaryWriter state;
-    state.write_tag("example 08");
-    measured.save(state);
-    state.write<std::uint64_t>(next_snapshot);
-    io::write_checkpoint(checkpoint, sim, gas, state.bytes());
-  };
+  // The recorder writes the frames, the series row by row, a checkpoint every --checkpoint-every
+  // minutes (with the measurements' state) and, on SIGINT/SIGTERM, a checkpoint and the command
+  // that resumes the run: an interruption loses nothing.
   const double t_end = par.t_end_tilde * par.time_unit();
+  io::RunRecorder recorder(
+      {.folder = par.output, .program = "clog_clogging",
+       .columns = {"time_s", "time_tilde", "k_over_k0", "pressure_drop_pa", "deposited", "passed_constriction",
+                   "passed_outlet", "injected", "in_domain", "fluid_step_s", "drag_share_deposit", "drag_share_on_fiber",
+                   "drag_share_free"},
+       .comment = fmt::format("libclog example 08 (clogging scene); kappa_q = {}, gamma = {}, phi = {}, seed = {}, "
+                              "h = {} r_p, fiber_x = {} r_p, coulomb_refresh = {}, dP0 = {:.6g} Pa",
+                              par.kappa_q, par.surface_energy, par.volume_fraction, par.seed, par.grid_spacing_in_rp,
+                              par.fiber_x_in_rp, par.coulomb_refresh, dp0),
+       .end_time = t_end, .frames = par.frames, .checkpoint_minutes = par.checkpoint_minutes, .tolerance = 0.5 * dt_p,
+       .quiet = par.quiet, .time_name = "t~", .time_unit = par.time_unit()},
+      sim, &gas,
+      {.tag = "example 08",
+       .save = [&](BinaryWriter& out) { measured.save(out), out.write<std::uint64_t>(next_snapshot); },
+       .load = [&](BinaryReader& in) { measured.load(in), next_snapshot = in.read<std::uint64_t>(); }});
+  if (!par.restart.empty()) {
+    recorder.restart(par.restart);  // particles, gas and measurements as the run left them
+    sampler->refresh();
+    runner.coupling().resume_deposit();  // the gas fractions came with the checkpoint
+    fmt::print("  restarted from {} at t~ = {:.3f} with {} particles\n", par.restart, sim.time() / par.time_unit(),
+               sim.particles().size());
+  } else {
+    runner.coupling().update_gas_fraction();
+  }
   fmt::print("  {} stepping: particle step {:.3g} s, collision step {:.3g} s, charge {:.3g} C, Coulomb {}, "
              "t_end = {} r_f/U0 = {:.3g} s\n",
              par.stepping, dt_p, dt_c, q,
@@ -355,37 +342,21 @@ int main(int argc, char** argv) try {
                                               : fmt::format("every {} particle steps", coulomb_period),
              par.t_end_tilde, t_end);
 
-  // Step 5: the coupled loop; the fluid step is --fluid-step, or the gas's advective limit
-  // (Courant 1/2), capped at --max-substeps particle steps.
-  ProgressReporter progress(t_end, par.quiet ? ProgressReporter::Mode::off : ProgressReporter::Mode::automatic);
-  RunSchedule schedule(sim.time(), {.end_time = t_end, .frames = par.frames,
-                                    .checkpoint_minutes = par.checkpoint_minutes, .tolerance = 0.5 * dt_p});
+  // Step 5: the coupled loop; after every fluid step the deposit, N*, snapshots, ΔP, the series
+  // row, and the early ends of --stop-at-deposit and --stop-when-clogged.
   measured.observe(sim);
   double dp = gas.pressure_drop(0), last_dt_f = 0.0;
   std::vector<Vec3> probe_force;
   auto record = [&] {
-    const analysis::DragBudget b = analysis::drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
-    series.add_row({sim.time(), sim.time() / par.time_unit(), measured.monitor().permeability_ratio(), dp,
-                    double(measured.deposited()), double(measured.passed()), double(sim.outlet().count(axis_x, 1)),
-                    double(sim.inlet()->injected_count()),
-                    double(sim.particles().size()), last_dt_f, b.deposit, b.on_fiber, b.free});
-  };
-  if (par.restart.empty()) {
     measured.record(sim, dp);
-    record();  // the row of t = 0 (a restart has the row of its checkpoint already)
-  }
-  // Interruptions lose nothing: the series is on disk row by row, a checkpoint is written every
-  // --checkpoint-every minutes, and SIGINT/SIGTERM end the run after the current step with a
-  // checkpoint and the command that resumes it.
-  const StopRequest stop;
-  auto write_frames = [&] {
-    particle_frames.write(sim.particles(), sim.time());
-    gas_frames.write(gas, sim.time());
-    schedule.frame_written();
+    const analysis::DragBudget b = analysis::drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
+    recorder.add_row({sim.time(), sim.time() / par.time_unit(), measured.monitor().permeability_ratio(), dp,
+                      double(measured.deposited()), double(measured.passed()), double(sim.outlet().count(axis_x, 1)),
+                      double(sim.inlet()->injected_count()), double(sim.particles().size()), last_dt_f, b.deposit,
+                      b.on_fiber, b.free});
   };
-  if (schedule.frame_due(sim.time())) write_frames();
-  // After every fluid step: the deposit, N*, snapshots, ΔP, the series row, progress, checkpoints,
-  // and the early ends of --stop-at-deposit and --stop-when-clogged.
+  if (!recorder.restarted()) record();  // the row of t = 0 (a restart has the row of its checkpoint)
+  recorder.begin();
   std::string stopped_early;  // why the run ended before t_end (empty: it did not)
   fluid::GasStepTally gas_tally;
   auto observe = [&](const coupling::CoupledStepReport& report) {
@@ -402,41 +373,21 @@ int main(int argc, char** argv) try {
     }
     dp = gas.pressure_drop(0);
     if (!std::isfinite(dp) || !(dp > 0.0))
-      throw Error(fmt::format("the gas state is not physical at t~ = {:.4f} (step {}): pressure drop {} Pa "
-                              "(momentum solves converged: {}, pressure solve converged: {}); no output written after "
-                              "the last complete frame",
-                              sim.time() / par.time_unit(), sim.step_count(), dp,
-                              report.gas.momentum[0].converged && report.gas.momentum[1].converged &&
-                                  report.gas.momentum[2].converged,
-                              report.gas.pressure.converged));
-    measured.record(sim, dp);
+      throw Error(fmt::format("the gas state is not physical at t~ = {:.4f} (step {}): pressure drop {} Pa (gas solves "
+                              "converged: {}); no output written after the last complete frame",
+                              sim.time() / par.time_unit(), sim.step_count(), dp, report.gas.converged()));
     record();
-    progress.update(sim.time(), sim.step_count());
-    if (schedule.frame_due(sim.time())) write_frames();
-    if (schedule.checkpoint_due()) write_checkpoint();
     if (par.stop_at_deposit > 0 && deposited >= std::size_t(par.stop_at_deposit))
       stopped_early = fmt::format("N_dep = {} reached --stop-at-deposit {}", deposited, par.stop_at_deposit);
     else if (par.stop_when_clogged && measured.monitor().clogged())
       stopped_early = "clogged (--stop-when-clogged)";
-    return stopped_early.empty() && !stop.requested();
+    return recorder.advance() && stopped_early.empty();
   };
-  if (!runner.run_until(t_end, observe) && stopped_early.empty()) {
-    write_checkpoint();
-    progress.finish(sim.time(), sim.step_count());
-    std::fprintf(stderr,
-                 "stopped by signal %d at t~ = %.4f: %s/series.csv and %s/final.ckpt are up to date; resume with\n"
-                 "  clog_clogging <the same options> --restart %s/final.ckpt\n",
-                 stop.signal_number(), sim.time() / par.time_unit(), par.output.c_str(), par.output.c_str(),
-                 par.output.c_str());
-    return stop.exit_status();
-  }
-  progress.finish(sim.time(), sim.step_count());
-  if (!stopped_early.empty())
-    fmt::print("  stopped at t~ = {:.2f}: {}\n", sim.time() / par.time_unit(), stopped_early);
-  particle_frames.write(sim.particles(), sim.time());
-  gas_frames.write(gas, sim.time());
-  series.flush();
-  write_checkpoint();
+  runner.run_until(t_end, observe);
+  if (recorder.stop_requested()) return recorder.stop();
+  if (!stopped_early.empty()) fmt::print("  stopped at t~ = {:.2f}: {}\n", sim.time() / par.time_unit(), stopped_early);
+  recorder.finish();
+
   const analysis::ClogMonitor& monitor = measured.monitor();
   if (par.explain) {  // the k/k0 budget of the final state (docs/reproduction.md, "the k/k0 drop")
     const analysis::DragBudget b = analysis::drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
@@ -447,7 +398,6 @@ int main(int argc, char** argv) try {
                1.0 / monitor.permeability_ratio() - 1.0, b.deposit, b.on_fiber, b.free,
                budget.converged ? "" : " (NOT converged)", budget.full, budget.drag_only, budget.volume_only);
   }
-
   fmt::print("  injected {}, deposited {}, through the gap N* = {}, passed the outlet {}, in the domain {}, "
              "k/k0 = {:.3f}, {}\n",
              sim.inlet()->injected_count(), measured.deposited(), measured.passed(), sim.outlet().count(axis_x, 1),
@@ -455,8 +405,7 @@ int main(int argc, char** argv) try {
              monitor.clogged() ? fmt::format("clogged at t~ = {:.1f} (N* = {}, N_dep = {})", *monitor.clog_time() / par.time_unit(),
                                              monitor.penetrated_before_clogging(), monitor.deposited())
                                : fmt::format("not clogged (clogged means: nothing through the gap for {} t~)", par.clog_window_tilde));
-  fmt::print("  wrote {} ({} frames), {}, {}, {}\n", particle_frames.collection_path().string(),
-             particle_frames.frame_count(), gas_frames.collection_path().string(), series.path().string(), checkpoint);
+  fmt::print("  {}\n", recorder.summary());
   fmt::print("  gas: {}\n", gas_tally.describe(par.gas_tolerance));
   if (multi_rate) fmt::print("  multi-rate stepping: {}\n", describe(sim.multi_rate_stats()));
   TimerTable table = runner.timers();  // the particle stages, then the gas

@@ -10,6 +10,7 @@
 #include "clog/io/command_line.hpp"
 #include "clog/io/pvd_collection.hpp"
 #include "clog/io/run_folder.hpp"
+#include "clog/io/run_recorder.hpp"
 #include "clog/io/csv_series.hpp"
 #include "clog/io/csv_table.hpp"
 #include "clog/io/vtk_grid.hpp"

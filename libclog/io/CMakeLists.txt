@@ -6,6 +6,7 @@ clog_add_module(io
     csv_series.cpp
     csv_table.cpp
     pvd_collection.cpp
+    run_recorder.cpp
     run_folder.cpp
     vtk_grid.cpp
     vtk_particles.cpp

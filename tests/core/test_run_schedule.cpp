@@ -9,7 +9,7 @@
 
 using namespace clog;
 
-TEST_CASE("RunSchedule: a frame at the start and every end / frames, none at the end") {
+TEST_CASE("RunSchedule: a frame at the start and every end / frames, none at the end, a restart on the same grid") {
   // steps of 0.1 s to t = 10 s, 4 frames: due at 0, 2.5, 5, 7.5 (within half a step), not at 10
   RunSchedule schedule(0.0, {.end_time = 10.0, .frames = 4, .tolerance = 0.05});
   std::vector<double> written;
@@ -19,12 +19,14 @@ TEST_CASE("RunSchedule: a frame at the start and every end / frames, none at the
   }
   REQUIRE(written.size() == 4);
   for (std::size_t i = 0; i < 4; ++i) CHECK(written[i] == Approx(2.5 * double(i)).margin(0.05 + 1e-12));
-  // A restart at t = 6: its first frame at once, then on the same grid of intervals from there
+  // A restart at t = 6 continues the uninterrupted run's frames: the next at 7.5, none at 6
   RunSchedule resumed(6.0, {.end_time = 10.0, .frames = 4, .tolerance = 0.05});
-  CHECK(resumed.frame_due(6.0));
-  resumed.frame_written();
-  CHECK_FALSE(resumed.frame_due(8.0));
-  CHECK(resumed.frame_due(8.5));
+  CHECK_FALSE(resumed.frame_due(6.0));
+  CHECK_FALSE(resumed.frame_due(7.4));
+  CHECK(resumed.frame_due(7.5));
+  // A restart on a frame's instant (its frame was dropped by resume_before) writes it again
+  RunSchedule on_grid(5.0, {.end_time = 10.0, .frames = 4, .tolerance = 0.05});
+  CHECK(on_grid.frame_due(5.0));
 }
 
 TEST_CASE("RunSchedule: checkpoints by the wall clock, none with 0 minutes") {

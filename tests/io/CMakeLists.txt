@@ -5,5 +5,6 @@ clog_add_test_suite(io
     test_command_line.cpp
     test_csv_table.cpp
     test_run_folder.cpp
+    test_run_recorder.cpp
     test_vtk.cpp
   LIBS clog::io)

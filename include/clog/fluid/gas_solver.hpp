@@ -45,6 +45,10 @@ struct GasStepReport {
   SolveReport pressure;
   double continuity_residual = 0.0;
   double velocity_change = 0.0;  ///< max |v^{n+1} − v^n| / max |v^{n+1}|
+  /// Whether all four linear solves met their tolerance.
+  bool converged() const {
+    return momentum[0].converged && momentum[1].converged && momentum[2].converged && pressure.converged;
+  }
 };
 
 /// Totals over many steps' reports, for a run's summary: the iterations per step of the three
