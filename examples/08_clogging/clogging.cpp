@@ -16,7 +16,7 @@
 //      (Eqs. 6–8, clog::contact), drag and drag torque from the interpolated gas (Eq. 5,
 //      Benyahia closure, clog::drag), Coulomb repulsion (Eqs. 9–10, clog::electrostatics) over
 //      the images --coulomb-images selects (default open: the domain's particles at their minimum
-//      image, as the paper's open FMM), refreshed every --coulomb-refresh steps;
+//      image, as the paper's open FMM), refreshed when some charge has moved --coulomb-refresh-distance;
 //   4. the measurements (clog::analysis): k(t)/k0 from ΔP (Fig. 2c), N* (particles through the
 //      gap between the fiber and its image) and N_dep, the clogging instant (the last passage
 //      before --clog-window without one), with the deposit identified as the slow particles
@@ -32,7 +32,7 @@
 //
 // Run: build/bin/clog_clogging --help   (every option with its range and default), or
 //      build/bin/clog_clogging [--t-end 120] [--kappa-q 0.079] [--surface-energy 0.012]
-//        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200] [--coulomb-refresh-distance 0]
+//        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200] [--coulomb-refresh-distance 0.05]
 //        [--coulomb-method auto] [--coulomb-images open] [--max-substeps 10000] [--clog-window 10]
 //        [--frames 24] [--seed 1] [--output out/08_clogging] [--restart FILE] [--quiet]
 //        [--particle-radius 1] [--adhesion-parameter AD] [--snapshots N,N,...] [--kernel-width 3]
@@ -84,7 +84,7 @@ struct Parameters {
   bool overwrite = false;                     // --overwrite: replace another run's output folder
   double fiber_x_in_rp = 50.0;                // fiber axis along x / r_p (the paper leaves it open; README)
   int coulomb_refresh = 200;                  // Coulomb field every k particle steps (README)
-  double coulomb_refresh_distance = 0.0;      // --coulomb-refresh-distance: instead, when a charge moved this far (r_p)
+  double coulomb_refresh_distance = 0.05;     // --coulomb-refresh-distance: when a charge moved this far (r_p; README)
   std::string coulomb_method = "auto";        // slab method in yz: auto (by expected charges), ewald, pme
   std::string coulomb_images = "open";        // which images the Coulomb sum includes: open, shell, all (README)
   int max_substeps = 10000;                   // cap on particle steps per fluid step

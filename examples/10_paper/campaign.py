@@ -144,6 +144,8 @@ class Campaign:
             command += ["--gas-tolerance", "1e-8"]  # begun before the option existed: continue as it began
         if resumed and "two_level_substeps" not in identity:
             command += ["--collision-step", "adaptive"]  # begun under one level (before it was example 08's default)
+        if resumed and "coulomb_refresh_distance" not in identity:
+            command += ["--coulomb-refresh-distance", "0"]  # begun with a field every particle step (the default before)
         self.record(run, "running")
         print(f"[campaign] {'resume' if resumed else 'start '} {run.run_id}", flush=True)
         start = time.monotonic()

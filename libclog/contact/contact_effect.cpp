@@ -24,7 +24,10 @@ namespace clog::contact {
 
 namespace {
 constexpr std::size_t parallel_threshold = 4096;       // particles
-constexpr std::size_t parallel_pair_threshold = 4096;  // list slots of a collision set
+// list slots of a collision set: a sub-step's pair loop is ~20 ns per slot, so from a few hundred
+// slots two threads gain (the clogging scene's sets of 500 … 5 000 slots; 4096 before, where its
+// contact stage did not scale: 1.5× faster on two threads at t~ = 120 since)
+constexpr std::size_t parallel_pair_threshold = 512;
 constexpr double infinite = std::numeric_limits<double>::infinity();
 constexpr std::uint64_t max_walls = 64;
 }  // namespace

@@ -12,7 +12,9 @@
 namespace clog::drag {
 
 namespace {
-constexpr std::size_t min_parallel = 4096;  // as the contact loop (docs/architecture.md)
+// particles: sampling the gas (four interpolation stencils) and the closure cost ~0.5 μs per
+// particle, so from a few hundred particles two threads gain (the clogging scene's 900 … 3 500)
+constexpr std::size_t min_parallel = 256;
 }
 
 DragEffect::DragEffect(const GasProperties& gas, std::shared_ptr<const GasSampler> sampler,
@@ -45,7 +47,11 @@ void DragEffect::add_forces(const StepContext&, const ParticleStore& p, ForceSin
   samples_.resize(n);
   friction_.resize(n);
   forces_.resize(n);
-  sampler_->sample(p.position(), samples_);
+  // The sampler is safe to call concurrently (GasSampler): each thread samples its own range.
+  parallel_region(thread_count(n, min_parallel), [&](int t, int threads) {
+    const std::size_t begin = n * std::size_t(t) / std::size_t(threads), end = n * std::size_t(t + 1) / std::size_t(threads);
+    sampler_->sample(p.position().subspan(begin, end - begin), std::span<GasSample>(samples_).subspan(begin, end - begin));
+  });
 
   const auto v = p.velocity();
   const auto r = p.radius();
