@@ -328,7 +328,6 @@ int main(int argc, char** argv) try {
        .load = [&](BinaryReader& in) { measured.load(in), next_snapshot = in.read<std::uint64_t>(); }});
   if (!par.restart.empty()) {
     recorder.restart(par.restart);  // particles, gas and measurements as the run left them
-    sampler->refresh();
     runner.coupling().resume_deposit();  // the gas fractions came with the checkpoint
     fmt::print("  restarted from {} at t~ = {:.3f} with {} particles\n", par.restart, sim.time() / par.time_unit(),
                sim.particles().size());

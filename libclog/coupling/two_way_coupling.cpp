@@ -56,6 +56,7 @@ void TwoWayCoupling::record_deposit() {
 }
 
 void TwoWayCoupling::resume_deposit() {
+  sampler_->refresh();  // the restored gas's vorticity
   sort_particles_by_id();
   record_deposit();
 }

@@ -18,7 +18,7 @@ RunRecorder::RunRecorder(RunRecorderParams params, Simulation& simulation, fluid
       particle_frames_(params_.folder, "particles"),
       series_(params_.folder / "series.csv", params_.columns, params_.comment) {
   require_positive("RunRecorder", "time_unit", params_.time_unit);
-  if (gas_) gas_frames_ = std::make_unique<GasSeriesWriter>(params_.folder, "gas");
+  if (gas_) gas_frames_.emplace(params_.folder, "gas");
   if (state_.save && !gas_)
     throw Error("RunRecorder: a driver state is kept in the coupled checkpoint, which needs a gas (gas is null)");
   if (state_.save && state_.tag.empty()) throw Error("RunRecorder: the driver state needs a tag (empty)");
@@ -77,8 +77,8 @@ int RunRecorder::stop() {
   std::fprintf(stderr,
                "stopped by signal %d at %s = %.6g: %s/series.csv and %s are up to date; resume with\n"
                "  %s <the same options> --restart %s\n",
-               stop_->signal_number(), params_.time_name.c_str(), sim_.time() / params_.time_unit, folder.c_str(), checkpoint_.string().c_str(),
-               params_.program.c_str(), checkpoint_.string().c_str());
+               stop_->signal_number(), params_.time_name.c_str(), sim_.time() / params_.time_unit, folder.c_str(),
+               checkpoint_.string().c_str(), params_.program.c_str(), checkpoint_.string().c_str());
   const int status = stop_->exit_status();
   stop_.reset();
   return status;

@@ -69,8 +69,9 @@ class TwoWayCoupling {
 
   /// After a restart from a coupled checkpoint (which restores the gas fractions): rebuilds the
   /// record of what the last update_gas_fraction() deposited from the particles as they stand,
-  /// without touching the gas, so that the next step's deposit is the uninterrupted run's. Call it
-  /// instead of update_gas_fraction() before the first step of a restarted run.
+  /// without touching the gas, so that the next step's deposit is the uninterrupted run's, and
+  /// refreshes the sampler's fields derived from the restored gas (the vorticity). Call it instead
+  /// of update_gas_fraction() before the first step of a restarted run.
   void resume_deposit();
 
   /// Wall time of the gas's part of the coupled steps: the gas step with the sampler's refresh

@@ -18,7 +18,6 @@
 
 #include <filesystem>
 #include <functional>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +40,7 @@ struct RunRecorderParams {
   std::vector<std::string> columns{};  ///< series.csv's columns
   std::string comment{};               ///< series.csv's comment line(s)
   double end_time = 0.0;               ///< s, the run's end (> its start)
-  int frames = 1;                      ///< ParaView frames over [0, end_time] (>= 1), the end's included
+  int frames = 1;                      ///< one frame every end_time / frames from 0 (>= 1), and the end's
   double checkpoint_minutes = 0.0;     ///< wall time between checkpoints (0: at the end and on a stop only)
   double tolerance = 0.0;              ///< s, a frame is due this early (half a time step)
   bool quiet = false;                  ///< no progress line
@@ -76,8 +75,9 @@ class RunRecorder {
   void restart(const std::filesystem::path& checkpoint);
   bool restarted() const { return restarted_; }
 
-  /// The first frame (at the run's start or the restart's instant); starts the progress line and
-  /// the checkpoint clock.
+  /// The frame of the start (after a restart, the frame of the grid at or after its instant, as
+  /// the uninterrupted run writes it: RunSchedule); starts the progress line, the checkpoint clock
+  /// and the stop request.
   void begin();
   /// Appends a row of the series (as many values as columns).
   void add_row(const std::vector<double>& values);
@@ -108,7 +108,7 @@ class RunRecorder {
   DriverState state_;
   std::filesystem::path checkpoint_;
   ParticleSeriesWriter particle_frames_;
-  std::unique_ptr<GasSeriesWriter> gas_frames_;
+  std::optional<GasSeriesWriter> gas_frames_;  // with a gas
   CsvSeries series_;
   std::optional<RunSchedule> schedule_;        // from begin()
   std::optional<ProgressReporter> progress_;
