@@ -83,7 +83,7 @@ struct Parameters {
   double checkpoint_minutes = 10.0;           // a checkpoint every so many minutes of wall time
   bool overwrite = false;                     // --overwrite: replace another run's output folder
   double fiber_x_in_rp = 50.0;                // fiber axis along x / r_p (the paper leaves it open; README)
-  int coulomb_refresh = 200;                  // Coulomb field every k particle steps (README)
+  int coulomb_refresh = 200;                  // with --coulomb-refresh-distance 0: the field every k collision steps
   double coulomb_refresh_distance = 0.05;     // --coulomb-refresh-distance: when a charge moved this far (r_p; README)
   std::string coulomb_method = "auto";        // slab method in yz: auto (by expected charges), ewald, pme
   std::string coulomb_images = "open";        // which images the Coulomb sum includes: open, shell, all (README)

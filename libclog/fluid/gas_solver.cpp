@@ -391,13 +391,9 @@ SteadyReport GasSolver::solve_steady(double tolerance, int max_steps, double dt)
 
 void GasStepTally::add(const GasStepReport& report) {
   ++steps;
-  bool converged = report.pressure.converged;
-  for (const SolveReport& m : report.momentum) {
-    momentum_iterations += static_cast<std::size_t>(m.iterations);
-    converged = converged && m.converged;
-  }
+  for (const SolveReport& m : report.momentum) momentum_iterations += static_cast<std::size_t>(m.iterations);
   pressure_iterations += static_cast<std::size_t>(report.pressure.iterations);
-  if (!converged) ++unconverged;
+  if (!report.converged()) ++unconverged;
   max_continuity_residual = std::max(max_continuity_residual, report.continuity_residual);
 }
 
