@@ -60,11 +60,12 @@ heading() {
   echo "== $1 (load average: $(load_average 3))"
 }
 
-# Configures $1 (a CMake build directory) in Release with the benchmarks, builds targets $2...
+# Configures $1 (a CMake build directory) in Release with the benchmarks, tuned for this machine
+# as scripts/build.sh is (CLOG_NATIVE=OFF: portable), and builds targets $2...
 build_benchmarks() {
   local build=$1
   shift
-  cmake -S "$src_dir" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCLOG_BUILD_BENCHMARKS=ON >/dev/null
+  cmake -S "$src_dir" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCLOG_NATIVE="${CLOG_NATIVE:-ON}" -DCLOG_BUILD_BENCHMARKS=ON >/dev/null
   cmake --build "$build" --target "$@" -j "$(nproc)"
 }
 

@@ -97,9 +97,11 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     using T = typename std::decay_t<decltype(a)>::value_type;
     // Every field type is a plain array of numbers, so a byte buffer reused across calls holds
     // the copy: re-sorting allocates nothing once the buffer has grown.
+    static_assert(alignof(T) <= alignof(ScratchBlock));
     if (a.empty()) return;  // an unallocated optional field (and memcpy may not take null)
-    scratch_.resize(a.size() * sizeof(T));
-    std::memcpy(scratch_.data(), static_cast<const void*>(a.data()), scratch_.size());
+    const std::size_t bytes = a.size() * sizeof(T);
+    scratch_.resize((bytes + sizeof(ScratchBlock) - 1) / sizeof(ScratchBlock));
+    std::memcpy(static_cast<void*>(scratch_.data()), static_cast<const void*>(a.data()), bytes);
     const auto* copy = reinterpret_cast<const T*>(scratch_.data());
     for (std::size_t k = 0; k < order.size(); ++k) a[k] = copy[order[k]];
   });

@@ -158,7 +158,12 @@ class ParticleStore {
   std::vector<std::uint64_t> id_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint32_t> kept_;  // scratch of remove_flagged
-  std::vector<std::byte> scratch_;   // scratch of permute (aligned by the allocator for any field)
+  /// Scratch of permute, in blocks aligned for any field: an Eigen quaternion is 32-byte aligned
+  /// in an AVX build and copied with aligned loads, which a std::byte buffer does not guarantee.
+  struct alignas(64) ScratchBlock {
+    std::byte bytes[64];
+  };
+  std::vector<ScratchBlock> scratch_;
   FieldSet enabled_;
   std::uint64_t next_id_ = 0;
   std::uint64_t layout_version_ = 0;
