@@ -4,6 +4,11 @@
 function(clog_set_warnings target)
   target_compile_options(${target} PRIVATE
     $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+  # No code of libclog reads or traps floating-point exceptions (no <cfenv>), so let the compiler
+  # speculate floating-point operations: GCC then if-converts selects such as `d > 0 ? d : 1` and
+  # vectorises the loops holding them (the multigrid's 7-point rows were scalar without it). It
+  # changes no result: IEEE arithmetic and its rounding are untouched (unlike -ffast-math).
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
   if(CLOG_NATIVE)
     target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
   endif()
