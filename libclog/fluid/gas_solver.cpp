@@ -44,7 +44,7 @@ void for_each_unknown_face(const StaggeredGrid& g, const VelocityStencil& st, in
   });
 }
 
-/// f(C, cell) for every cell, in storage order.
+/// f(C, cell) for every cell, in storage order (for sums over the cells).
 template <class Fn>
 void for_each_cell(const StaggeredGrid& g, Fn&& fn) {
   const Index3& n = g.cells();
@@ -52,6 +52,26 @@ void for_each_cell(const StaggeredGrid& g, Fn&& fn) {
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i, ++c) fn(Index3{i, j, k}, c);
+}
+
+/// f(C, cell) for every cell, rows of cells (fixed j, k) in parallel from kParallelFaces cells: for
+/// loops in which each cell writes only its own values.
+template <class Fn>
+void parallel_for_each_cell(const StaggeredGrid& g, Fn&& fn) {
+  const Index3& n = g.cells();
+  const auto rows = static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
+  parallel_for(rows, g.cell_count() >= kParallelFaces ? 0 : rows + 1, [&](std::size_t row) {
+    const int j = static_cast<int>(row % static_cast<std::size_t>(n[1]));
+    const int k = static_cast<int>(row / static_cast<std::size_t>(n[1]));
+    std::size_t c = row * static_cast<std::size_t>(n[0]);
+    for (int i = 0; i < n[0]; ++i, ++c) fn(Index3{i, j, k}, c);
+  });
+}
+
+/// f(i) for i in [0, n), in parallel from kParallelFaces items (each i writes only its own values).
+template <class Fn>
+void parallel_for_each(std::size_t n, Fn&& fn) {
+  parallel_for(n, kParallelFaces, std::forward<Fn>(fn));
 }
 
 /// Face couplings of −∇·(β∇ψ): β = 1 on faces whose velocity is unknown, 0 on fixed faces (walls,
@@ -192,19 +212,22 @@ void GasSolver::compute_face_fraction(const CellField& phi, FaceField& phi_face)
     const Index3& fd = grid_.faces(d);
     const int n = grid_.cells(d);
     const bool bounded = !grid_.periodic(d);
-    std::size_t f = 0;
-    for (int k = 0; k < fd[2]; ++k)
-      for (int j = 0; j < fd[1]; ++j)
-        for (int i = 0; i < fd[0]; ++i, ++f) {
-          const Index3 F{i, j, k};
-          if (bounded && F[d] == 0) {
-            phi_face[d][f] = phi[grid_.cell_index(F)];
-          } else if (bounded && F[d] == n) {
-            phi_face[d][f] = phi[grid_.cell_index(cell_below(grid_, d, F))];
-          } else {
-            phi_face[d][f] = 0.5 * (phi[grid_.cell_index(F)] + phi[grid_.cell_index(cell_below(grid_, d, F))]);
-          }
+    const auto rows = static_cast<std::size_t>(fd[1]) * static_cast<std::size_t>(fd[2]);
+    parallel_for(rows, grid_.face_count(d) >= kParallelFaces ? 0 : rows + 1, [&](std::size_t row) {
+      const int j = static_cast<int>(row % static_cast<std::size_t>(fd[1]));
+      const int k = static_cast<int>(row / static_cast<std::size_t>(fd[1]));
+      std::size_t f = grid_.face_index(d, 0, j, k);
+      for (int i = 0; i < fd[0]; ++i, ++f) {
+        const Index3 F{i, j, k};
+        if (bounded && F[d] == 0) {
+          phi_face[d][f] = phi[grid_.cell_index(F)];
+        } else if (bounded && F[d] == n) {
+          phi_face[d][f] = phi[grid_.cell_index(cell_below(grid_, d, F))];
+        } else {
+          phi_face[d][f] = 0.5 * (phi[grid_.cell_index(F)] + phi[grid_.cell_index(cell_below(grid_, d, F))]);
         }
+      }
+    });
   }
 }
 
@@ -240,7 +263,7 @@ void GasSolver::explicit_terms(FaceField& out) const {
   // ∇·v per cell, for the μ∇(∇·v) part of ∇·τ (Eq. 2); zero where φ_f is uniform.
   CellField& div = velocity_divergence_;
   div.resize(grid_.cell_count());
-  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+  parallel_for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
     double s = 0.0;
     for (int d = 0; d < 3; ++d)
       s += velocity_[d][grid_.face_index(d, high_face(grid_, d, C))] - velocity_[d][grid_.face_index(d, C)];
@@ -249,13 +272,13 @@ void GasSolver::explicit_terms(FaceField& out) const {
   // φ_f v_a on every a-face, the mass fluxes that carry the cross terms of the advection.
   if (settings_.advection)
     for (int a = 0; a < 3; ++a)
-      for (std::size_t f = 0; f < grid_.face_count(a); ++f) mass_flux_[a][f] = phi_face_old_[a][f] * velocity_[a][f];
+      parallel_for_each(grid_.face_count(a), [&](std::size_t f) { mass_flux_[a][f] = phi_face_old_[a][f] * velocity_[a][f]; });
   for (int d = 0; d < 3; ++d) {
     const int n = grid_.cells(d);
     // φ_f v_d² at the cell centres (v_d the mean of the cell's two d-faces): the flux along d.
     CellField& centred = centred_flux_;
     if (settings_.advection)
-      for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+      parallel_for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
         const double v = 0.5 * (velocity_[d][grid_.face_index(d, C)] + velocity_[d][grid_.face_index(d, high_face(grid_, d, C))]);
         centred[c] = gas_fraction_old_[c] * v * v;
       });
@@ -296,37 +319,46 @@ GasStepReport GasSolver::step(double dt) {
   for (int d = 0; d < 3; ++d) {
     const auto k = static_cast<std::size_t>(d);
     VelocityStencil& st = stencil_[k];
-    for (std::size_t u = 0; u < st.unknown_count(); ++u) {
+    parallel_for_each(st.unknown_count(), [&](std::size_t u) {
       const std::size_t f = st.face(u);
       const double implicit_drag = interphase_coefficient_[d][f];  // B of I_fp + B (v^{n+1} − v^n)
       alpha_[k][u] = rho * phi_face_[d][f] / dt + implicit_drag;
       rhs_[k][u] = (rho * phi_face_old_[d][f] / dt + implicit_drag) * velocity_[d][f] + explicit_[d][f];
       unknowns_[k][u] = velocity_[d][f];
-    }
+    });
     report.momentum[k] = st.solve(alpha_[k], mu, rhs_[k], unknowns_[k], settings_.velocity_tolerance,
                                   settings_.max_iterations);
-    for (std::size_t u = 0; u < st.unknown_count(); ++u) explicit_[d][st.face(u)] = unknowns_[k][u];  // v*
+    parallel_for_each(st.unknown_count(), [&](std::size_t u) { explicit_[d][st.face(u)] = unknowns_[k][u]; });  // v*
   }
   FaceField& vstar = explicit_;
   for (int d = 0; d < 3; ++d)
-    for (std::size_t f = 0; f < grid_.face_count(d); ++f)
+    parallel_for_each(grid_.face_count(d), [&](std::size_t f) {
       if (stencil_[static_cast<std::size_t>(d)].unknown(f) < 0) vstar[d][f] = velocity_[d][f];
+    });
   // Continuity residual of v*, and the pressure-correction equation −∇·(β∇ψ) = −ρ/Δt (∇·(φ v*) + δφ/Δt).
   continuity_residual(vstar, dt, divergence_);
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c) pressure_rhs_[c] = -rho / dt * divergence_[c];
+  parallel_for_each(grid_.cell_count(), [&](std::size_t c) { pressure_rhs_[c] = -rho / dt * divergence_[c]; });
   std::fill(psi_.begin(), psi_.end(), 0.0);
   report.pressure = pressure_solver_.solve(pressure_rhs_, psi_);
   // Corrector v = v* − Δt/(ρ φ_f) ∇ψ on the unknown faces; rotational pressure update.
-  for (int d = 0; d < 3; ++d)
-    for_each_unknown_face(grid_, stencil_[static_cast<std::size_t>(d)], d, std::numeric_limits<std::size_t>::max(),
-                          [&](const Index3& F, std::size_t f) {
-                            const double v = vstar[d][f] - dt / (rho * phi_face_[d][f]) * gradient(psi_, d, F);
-                            change = std::max(change, std::abs(v - velocity_[d][f]));
-                            vmax = std::max(vmax, std::abs(v));
-                            velocity_[d][f] = v;
-                          });
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
+  // In two passes, so that the gradients run in parallel: v* is replaced by v on the unknown faces,
+  // then the largest change and speed are taken while v is copied.
+  for (int d = 0; d < 3; ++d) {
+    const VelocityStencil& st = stencil_[static_cast<std::size_t>(d)];
+    for_each_unknown_face(grid_, st, d, kParallelFaces, [&](const Index3& F, std::size_t f) {
+      vstar[d][f] -= dt / (rho * phi_face_[d][f]) * gradient(psi_, d, F);
+    });
+    for (std::size_t f = 0; f < grid_.face_count(d); ++f) {
+      if (st.unknown(f) < 0) continue;
+      const double v = vstar[d][f];
+      change = std::max(change, std::abs(v - velocity_[d][f]));
+      vmax = std::max(vmax, std::abs(v));
+      velocity_[d][f] = v;
+    }
+  }
+  parallel_for_each(grid_.cell_count(), [&](std::size_t c) {
     if (pressure_solver_.active(c)) pressure_[c] += psi_[c] - mu * divergence_[c] / gas_fraction_[c];
+  });
   continuity_residual(velocity_, dt, residual_);
   double residual = 0.0;
   for (double r : residual_) residual = std::max(residual, std::abs(r));
@@ -343,7 +375,7 @@ GasStepReport GasSolver::step(double dt) {
 void GasSolver::continuity_residual(const FaceField& v, double dt, CellField& out) const {
   // ∇·(φ_f v) + (φ_f − φ_f,old)/Δt per cell (Eq. 1), zero on the cells the pressure solve leaves out.
   const double h = grid_.spacing();
-  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+  parallel_for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
     if (!pressure_solver_.active(c)) {
       out[c] = 0.0;
       return;
@@ -444,7 +476,7 @@ double GasSolver::flow_rate(int axis, int plane) const {
 
 void GasSolver::cell_velocity(std::vector<Vec3>& out) const {
   out.resize(grid_.cell_count());
-  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+  parallel_for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
     for (int d = 0; d < 3; ++d)
       out[c][d] = 0.5 * (velocity_[d][grid_.face_index(d, C)] + velocity_[d][grid_.face_index(d, high_face(grid_, d, C))]);
   });
@@ -469,7 +501,7 @@ void GasSolver::cell_vorticity(std::vector<Vec3>& out) const {
     }
     return (v[grid_.cell_index(p)][b] - v[grid_.cell_index(m)][b]) / span;
   };
-  for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
+  parallel_for_each_cell(grid_, [&](const Index3& C, std::size_t c) {
     out[c] = Vec3(derivative(C, 1, 2) - derivative(C, 2, 1), derivative(C, 2, 0) - derivative(C, 0, 2),
                   derivative(C, 0, 1) - derivative(C, 1, 0));
   });

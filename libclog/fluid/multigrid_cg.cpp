@@ -68,6 +68,25 @@ void interior_row(int nx, const double* __restrict diag, const double* __restric
   }
 }
 
+/// coarse = Pᵀ fine for the piecewise-constant prolongation: each coarse node the sum of its
+/// children (shift[a] = 1 where axis a was halved). Coarse rows in parallel on a large fine level;
+/// every coarse node adds its children in the order of a serial sweep over the fine grid.
+void restrict_sum(const Index3& nf, const Index3& nc, const std::array<int, 3>& shift, const double* fine,
+                  double* coarse) {
+  const std::size_t rows = static_cast<std::size_t>(nc[1]) * static_cast<std::size_t>(nc[2]);
+  parallel_for(rows, volume(nf) > kParallelCells ? 0 : rows + 1, [&](std::size_t row) {
+    const int jc = static_cast<int>(row % static_cast<std::size_t>(nc[1]));
+    const int kc = static_cast<int>(row / static_cast<std::size_t>(nc[1]));
+    double* coarse_row = coarse + linear(nc, 0, jc, kc);
+    std::fill(coarse_row, coarse_row + nc[0], 0.0);
+    for (int k = kc << shift[2]; k < std::min(nf[2], (kc + 1) << shift[2]); ++k)
+      for (int j = jc << shift[1]; j < std::min(nf[1], (jc + 1) << shift[1]); ++j) {
+        const double* fine_row = fine + linear(nf, 0, j, k);
+        for (int i = 0; i < nf[0]; ++i) coarse_row[i >> shift[0]] += fine_row[i];
+      }
+  });
+}
+
 double dot(std::span<const double> a, std::span<const double> b) {
   double s = 0.0;
   const long n = static_cast<long>(a.size());
@@ -181,34 +200,27 @@ void MultigridCG::compute_diagonals() {
     CellOperator& op = level.op;
     if (l > 0) {  // restrict the extra diagonal by summation over the children
       const Level& fine = levels_[l - 1];
-      std::fill(op.extra_diagonal.begin(), op.extra_diagonal.end(), 0.0);
-      const std::array<int, 3> shift{fine.coarsened[0] ? 1 : 0, fine.coarsened[1] ? 1 : 0, fine.coarsened[2] ? 1 : 0};
-      const Index3& nf = fine.op.cells;
-      for (int k = 0; k < nf[2]; ++k)
-        for (int j = 0; j < nf[1]; ++j) {
-          const double* fine_row = fine.op.extra_diagonal.data() + linear(nf, 0, j, k);
-          double* coarse_row = op.extra_diagonal.data() + linear(op.cells, 0, j >> shift[1], k >> shift[2]);
-          for (int i = 0; i < nf[0]; ++i) coarse_row[i >> shift[0]] += fine_row[i];
-        }
+      restrict_sum(fine.op.cells, op.cells, fine.shift(), fine.op.extra_diagonal.data(), op.extra_diagonal.data());
     }
     // diag = e_c + Σ K_f over the faces with a neighbour across, added axis by axis, low face first.
     level.diag.resize(volume(op.cells));
     const Index3& n = op.cells;
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j) {
-        const std::size_t row = linear(n, 0, j, k);
-        const RowCouplings c = row_couplings(op, j, k);
-        for (int i = 0; i < n[0]; ++i) {
-          double d = op.extra_diagonal[row + static_cast<std::size_t>(i)];
-          if (i > 0 || op.periodic[0]) d += c.kx[i];
-          if (i < n[0] - 1 || op.periodic[0]) d += c.kx[op.periodic[0] && i == n[0] - 1 ? 0 : i + 1];
-          if (c.jm >= 0) d += c.ky_lo[i];
-          if (c.jp >= 0) d += c.ky_hi[i];
-          if (c.km >= 0) d += c.kz_lo[i];
-          if (c.kp >= 0) d += c.kz_hi[i];
-          level.diag[row + static_cast<std::size_t>(i)] = d;
-        }
+    const std::size_t rows = static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
+    parallel_for(rows, volume(n) > kParallelCells ? 0 : rows + 1, [&](std::size_t kj) {
+      const int k = static_cast<int>(kj / static_cast<std::size_t>(n[1])), j = static_cast<int>(kj % static_cast<std::size_t>(n[1]));
+      const std::size_t row = linear(n, 0, j, k);
+      const RowCouplings c = row_couplings(op, j, k);
+      for (int i = 0; i < n[0]; ++i) {
+        double d = op.extra_diagonal[row + static_cast<std::size_t>(i)];
+        if (i > 0 || op.periodic[0]) d += c.kx[i];
+        if (i < n[0] - 1 || op.periodic[0]) d += c.kx[op.periodic[0] && i == n[0] - 1 ? 0 : i + 1];
+        if (c.jm >= 0) d += c.ky_lo[i];
+        if (c.jp >= 0) d += c.ky_hi[i];
+        if (c.km >= 0) d += c.kz_lo[i];
+        if (c.kp >= 0) d += c.kz_hi[i];
+        level.diag[row + static_cast<std::size_t>(i)] = d;
       }
+    });
   }
 }
 
@@ -378,23 +390,19 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
   Level& coarse = levels_[l + 1];
   const Index3& nf = level.op.cells;
   const Index3& nc = coarse.op.cells;
-  const std::array<int, 3> shift{level.coarsened[0] ? 1 : 0, level.coarsened[1] ? 1 : 0, level.coarsened[2] ? 1 : 0};
-  std::fill(coarse.b.begin(), coarse.b.end(), 0.0);
-  for (int k = 0; k < nf[2]; ++k)
-    for (int j = 0; j < nf[1]; ++j) {
-      const double* fine_row = r + linear(nf, 0, j, k);
-      double* coarse_row = coarse.b.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
-      for (int i = 0; i < nf[0]; ++i) coarse_row[i >> shift[0]] += fine_row[i];
-    }
+  const std::array<int, 3> shift = level.shift();
+  restrict_sum(nf, nc, shift, r, coarse.b.data());
   v_cycle(l + 1, coarse.x.data(), coarse.b.data());
+  // x += ω P x_c on the active nodes, fine rows in parallel.
   const double correction = settings_.coarse_correction;
-  for (int k = 0; k < nf[2]; ++k)
-    for (int j = 0; j < nf[1]; ++j) {
-      const std::size_t row = linear(nf, 0, j, k);
-      const double* coarse_row = coarse.x.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
-      for (int i = 0; i < nf[0]; ++i)
-        if (level.diag[row + i] > 0.0) x[row + i] += correction * coarse_row[i >> shift[0]];
-    }
+  const std::size_t rows = static_cast<std::size_t>(nf[1]) * static_cast<std::size_t>(nf[2]);
+  parallel_for(rows, volume(nf) > kParallelCells ? 0 : rows + 1, [&](std::size_t kj) {
+    const int k = static_cast<int>(kj / static_cast<std::size_t>(nf[1])), j = static_cast<int>(kj % static_cast<std::size_t>(nf[1]));
+    const std::size_t row = linear(nf, 0, j, k);
+    const double* coarse_row = coarse.x.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
+    for (int i = 0; i < nf[0]; ++i)
+      if (level.diag[row + i] > 0.0) x[row + i] += correction * coarse_row[i >> shift[0]];
+  });
   // Post-smoothing with the same symmetric smoother keeps the cycle symmetric.
   smooth(level, x, b, settings_.smoothing_sweeps, /*from_zero=*/false);
 }
@@ -417,10 +425,11 @@ SolveReport MultigridCG::solve(std::span<const double> b_in, std::span<double> x
                             x.size(), n));
   // b restricted to active cells (and to zero mean for a singular operator).
   std::vector<double>& b = fine_work_;
-  for (std::size_t c = 0; c < n; ++c) b[c] = fine.diag[c] > 0 ? b_in[c] : 0.0;
-  if (singular_) remove_mean(b, fine);
-  for (std::size_t c = 0; c < n; ++c)
+  parallel_for(n, kParallelCells, [&](std::size_t c) {
+    b[c] = fine.diag[c] > 0 ? b_in[c] : 0.0;
     if (fine.diag[c] == 0) x[c] = 0.0;
+  });
+  if (singular_) remove_mean(b, fine);
   const double bb = dot(b, b);
   SolveReport report;
   if (bb == 0.0) {
@@ -428,7 +437,7 @@ SolveReport MultigridCG::solve(std::span<const double> b_in, std::span<double> x
     return report;
   }
   apply(fine, x.data(), q_.data());
-  for (std::size_t c = 0; c < n; ++c) r_[c] = b[c] - q_[c];
+  parallel_for(n, kParallelCells, [&](std::size_t c) { r_[c] = b[c] - q_[c]; });
   double rr = dot(r_, r_);
   report.relative_residual = std::sqrt(rr / bb);
   if (report.relative_residual <= settings_.tolerance) return report;
@@ -441,10 +450,10 @@ SolveReport MultigridCG::solve(std::span<const double> b_in, std::span<double> x
     const double pq = dot(p_, q_);
     if (!(pq > 0.0)) break;  // the residual is at round-off
     const double alpha = rz / pq;
-    for (std::size_t c = 0; c < n; ++c) {
+    parallel_for(n, kParallelCells, [&](std::size_t c) {
       x[c] += alpha * p_[c];
       r_[c] -= alpha * q_[c];
-    }
+    });
     // A singular operator's residual must stay in its range (zero mean); round-off drifts it out,
     // and CG then stalls near 1e-9 (measured on the periodic cylinder arrays).
     if (singular_) remove_mean(r_, fine);
@@ -457,7 +466,7 @@ SolveReport MultigridCG::solve(std::span<const double> b_in, std::span<double> x
     const double rz_new = dot(r_, z_);
     const double beta = rz_new / rz;
     rz = rz_new;
-    for (std::size_t c = 0; c < n; ++c) p_[c] = z_[c] + beta * p_[c];
+    parallel_for(n, kParallelCells, [&](std::size_t c) { p_[c] = z_[c] + beta * p_[c]; });
   }
   report.converged = report.relative_residual <= settings_.tolerance;
   if (singular_) remove_mean(x, fine);

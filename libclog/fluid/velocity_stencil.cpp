@@ -6,10 +6,12 @@
 #include <limits>
 
 #include "clog/core/error.hpp"
+#include "clog/core/parallel.hpp"
 
 namespace clog::fluid {
 namespace {
 constexpr double kMinimumFraction = 1e-6;  // θ below this would make 1/θ overflow-prone; u ≈ 0 there anyway
+constexpr std::size_t kParallelUnknowns = 32768;  // below this, the per-unknown loops run on one thread
 
 }  // namespace
 
@@ -151,19 +153,17 @@ SolveReport VelocityStencil::solve(std::span<const double> alpha, double viscosi
     x_full_.assign(nf, 0.0);
   }
   // Extra diagonal: α plus the part of μ(−∇²_h)'s diagonal not carried by couplings (walls, θ).
-  for (std::size_t u = 0; u < n; ++u) {
+  parallel_for(n, kParallelUnknowns, [&](std::size_t u) {
     int coupled = 0;
     for (std::int32_t v : neighbor_[u]) coupled += v >= 0 ? 1 : 0;
     extra_[face_[u]] = alpha[u] + viscosity * (laplace_diag_[u] - coupled * inv_h2_);
-  }
-  solver_->set_extra_diagonal(extra_);
-  solver_->set_tolerance(tolerance);
-  for (std::size_t u = 0; u < n; ++u) {
     b_full_[face_[u]] = b[u] + viscosity * boundary_rhs_[u];
     x_full_[face_[u]] = x[u];
-  }
+  });
+  solver_->set_extra_diagonal(extra_);
+  solver_->set_tolerance(tolerance);
   report = solver_->solve(b_full_, x_full_);
-  for (std::size_t u = 0; u < n; ++u) x[u] = x_full_[face_[u]];
+  parallel_for(n, kParallelUnknowns, [&](std::size_t u) { x[u] = x_full_[face_[u]]; });
   return report;
 }
 

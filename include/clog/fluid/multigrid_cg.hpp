@@ -76,6 +76,8 @@ class MultigridCG {
     std::vector<double> x, b, r;        // work vectors of this level (coarse levels)
     std::vector<double> cg_z, cg_p, cg_q;  // CG vectors of the coarsest level
     std::array<bool, 3> coarsened{};    // axes halved to reach the next level
+    /// 1 on the axes halved to reach the next level, 0 on the others: coarse index = fine >> shift.
+    std::array<int, 3> shift() const { return {coarsened[0] ? 1 : 0, coarsened[1] ? 1 : 0, coarsened[2] ? 1 : 0}; }
   };
   void compute_diagonals();
   static void apply(const Level& level, const double* x, double* y);
