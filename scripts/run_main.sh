@@ -4,7 +4,7 @@
 # settings, the window t~ = 0...120 of the paper's Fig. 2, writing ParaView files and plots
 # (examples/08_clogging/README.md); arguments go to clog_clogging (e.g. --t-end 12). One thread per
 # core by default (OMP_NUM_THREADS overrides it): on the 2-core machine two threads run the window
-# in about 6 minutes (examples/08_clogging/README.md, "Expected output").
+# in about 4 1/2 minutes (examples/08_clogging/README.md, "Expected output").
 # Output: out/08_clogging/{particles.pvd, particles_*.vtp, gas.pvd, gas_*.vti, series.csv,
 #         final.ckpt, permeability.png, side_view.png}
 set -euo pipefail
