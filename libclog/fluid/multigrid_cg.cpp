@@ -393,7 +393,7 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
   const std::array<int, 3> shift = level.shift();
   restrict_sum(nf, nc, shift, r, coarse.b.data());
   v_cycle(l + 1, coarse.x.data(), coarse.b.data());
-  // x += ω P x_c on the active nodes, fine rows in parallel.
+  // x += (coarse correction) · P x_c on the active nodes, fine rows in parallel.
   const double correction = settings_.coarse_correction;
   const std::size_t rows = static_cast<std::size_t>(nf[1]) * static_cast<std::size_t>(nf[2]);
   parallel_for(rows, volume(nf) > kParallelCells ? 0 : rows + 1, [&](std::size_t kj) {
