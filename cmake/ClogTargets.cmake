@@ -7,7 +7,8 @@ function(clog_set_warnings target)
   # No code of libclog reads or traps floating-point exceptions (no <cfenv>), so let the compiler
   # speculate floating-point operations: GCC then if-converts selects such as `d > 0 ? d : 1` and
   # vectorises the loops holding them (the multigrid's 7-point rows were scalar without it). It
-  # changes no result: IEEE arithmetic and its rounding are untouched (unlike -ffast-math).
+  # changes no operation and no rounding (unlike -ffast-math); with FMA (CLOG_NATIVE) a vectorised
+  # loop may fuse other multiply-adds than its scalar form, which moves results in the last bits.
   target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
   if(CLOG_NATIVE)
     target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
