@@ -12,6 +12,9 @@ order: the Pareto front of each method); right, achieved against requested error
 y = x (points above it missed the request).
 Reads DIR/field_reuse.csv; writes DIR/field_reuse.png: wall time per evaluation for the FMM
 rebuilt each time and with the deposited cake's field reused.
+Reads DIR/field_reuse_periodic.csv; writes DIR/field_reuse_periodic.png: the clogged pore's cake
+cache, mean wall time per evaluation against the field error, one point per update distance,
+beside the exact image sum.
 Reads DIR/fmm_price.csv; writes DIR/fmm_price.png: the FMM's price of accuracy at N = 1e4, 1e5
 and 1e6, wall time against the achieved relative L2 field error (requests 1e-3 ... 1e-10 with the
 error control; later calls solid, first calls hollow; 1 and 2 threads), with exafmm-t (orders 4
@@ -215,6 +218,32 @@ def plot_reuse(out):
     save(fig, header, 5.5, os.path.join(out, "field_reuse.png"))
 
 
+def plot_reuse_periodic(out):
+    rows, header = read(os.path.join(out, "field_reuse_periodic.csv"))
+    if not rows:
+        print(f"plot_field.py: no field_reuse_periodic.csv in {out}; no periodic reuse plot")
+        return
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    cache = [r for r in rows if r["method"] == "cake_cache" and float(r["distance_rp"]) > 0]
+    ax.plot([float(r["mean_error"]) for r in cache], [float(r["mean_seconds"]) for r in cache], marker="o",
+            label="cake cache (mean error over the evaluations)")
+    for r in cache:
+        ax.annotate(f"d = {float(r['distance_rp']):g} r_p", (float(r["mean_error"]), float(r["mean_seconds"])),
+                    textcoords="offset points", xytext=(5, 5), fontsize=8)
+    for r in rows:
+        if r["method"] == "image_sum" or float(r["distance_rp"]) == 0:
+            label = "image sum, exact" if r["method"] == "image_sum" else "cake cache, d = 0 (exact)"
+            ax.axhline(float(r["mean_seconds"]), ls="--" if r["method"] == "image_sum" else ":", color="gray",
+                       label=label)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("relative L2 field error against the image sum")
+    ax.set_ylabel("wall time per evaluation, s")
+    ax.set_title("The clogged pore's cached cake field: error against time")
+    ax.legend(fontsize=7)
+    save(fig, header, 5.5, os.path.join(out, "field_reuse_periodic.png"))
+
+
 if __name__ == "__main__":
-    plot_common.main(__doc__.splitlines()[0], plot_scaling, plot_accuracy, plot_reuse, plot_price,
-                     compare_anchors)
+    plot_common.main(__doc__.splitlines()[0], plot_scaling, plot_accuracy, plot_reuse, plot_reuse_periodic,
+                     plot_price, compare_anchors)

@@ -2,7 +2,8 @@
 # Electrostatics benchmarks: time of one field evaluation against N (direct sum and FMM, open;
 # PME, periodic; slab PME, periodic yz; 1 and 2 threads), the price of accuracy (FMM against the
 # direct sum; Ewald and PME against a 1e-13 Ewald reference; slab Ewald/PME against a 1e-12 slab
-# Ewald) and the gain of reusing the deposited cake's field. Builds (Release), runs, plots.
+# Ewald) and the gain of reusing the deposited cake's field (with the FMM, and in the clogged,
+# yz-periodic pore with the image sum). Builds (Release), runs, plots.
 #
 #   bash benchmarks/run_field.sh [--build-dir DIR] [--out DIR] [--max-n N] [--max-seconds S]
 #                                [--wait-idle S]
@@ -14,7 +15,7 @@
 #                  S s per evaluation (default 40)
 #   --wait-idle    before each configuration wait up to S s for idle CPUs (default 120; 0: never)
 #
-# About 10 minutes on a 2-core machine with idle CPUs. The machine should be otherwise idle (hence
+# About 12 minutes on a 2-core machine with idle CPUs. The machine should be otherwise idle (hence
 # --wait-idle; the CSV headers record the load).
 set -euo pipefail
 # shellcheck source-path=SCRIPTDIR source=common.sh

@@ -16,7 +16,8 @@
 //      (Eqs. 6–8, clog::contact), drag and drag torque from the interpolated gas (Eq. 5,
 //      Benyahia closure, clog::drag), Coulomb repulsion (Eqs. 9–10, clog::electrostatics) over
 //      the images --coulomb-images selects (default open: the domain's particles at their minimum
-//      image, as the paper's open FMM), refreshed when some charge has moved --coulomb-refresh-distance;
+//      image, as the paper's open FMM), refreshed when some charge has moved --coulomb-refresh-distance,
+//      the deposit's own field cached and updated charge by charge (--coulomb-cache-distance);
 //   4. the measurements (clog::analysis): k(t)/k0 from ΔP (Fig. 2c), N* (particles through the
 //      gap between the fiber and its image) and N_dep, the clogging instant (the last passage
 //      before --clog-window without one), with the deposit identified as the slow particles
@@ -33,7 +34,8 @@
 // Run: build/bin/clog_clogging --help   (every option with its range and default), or
 //      build/bin/clog_clogging [--t-end 120] [--kappa-q 0.079] [--surface-energy 0.012]
 //        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200] [--coulomb-refresh-distance 0.05]
-//        [--coulomb-method auto] [--coulomb-images open] [--max-substeps 10000] [--clog-window 10]
+//        [--coulomb-method auto] [--coulomb-images open] [--coulomb-cache-distance 0.01] [--coulomb-no-cache]
+//        [--max-substeps 10000] [--clog-window 10]
 //        [--frames 24] [--seed 1] [--output out/08_clogging] [--restart FILE] [--quiet]
 //        [--particle-radius 1] [--adhesion-parameter AD] [--snapshots N,N,...] [--kernel-width 3]
 //        [--one-way] [--explain-permeability] [--checkpoint-every 10] [--overwrite]
@@ -87,6 +89,8 @@ struct Parameters {
   double coulomb_refresh_distance = 0.05;     // --coulomb-refresh-distance: when a charge moved this far (r_p; README)
   std::string coulomb_method = "auto";        // slab method in yz: auto (by expected charges), ewald, pme
   std::string coulomb_images = "open";        // which images the Coulomb sum includes: open, shell, all (README)
+  bool coulomb_cache = true;                  // --coulomb-no-cache: sum the deposit's own field at every evaluation
+  double coulomb_cache_distance = 0.01;       // the deposit's cached field updated where a charge moved this far (r_p)
   int max_substeps = 10000;                   // cap on particle steps per fluid step
   std::string stepping = "multi-rate";        // multi-rate (per-particle rates) or single-rate (the reference)
   int particle_step_in_collision = 0;         // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
@@ -132,6 +136,9 @@ Parameters parse(int argc, char** argv, bool& help) {
           "Coulomb field when some charge has moved this far, in r_p (0: every --coulomb-refresh steps)").range(0.0, 1.0);
   cli.add("--coulomb-method", p.coulomb_method, "slab method with --coulomb-images all").choices({"auto", "ewald", "pme"});
   cli.add("--coulomb-images", p.coulomb_images, "images in the Coulomb sum (README)").choices({"open", "shell", "all"});
+  cli.flag("--coulomb-no-cache", p.coulomb_cache, "sum the deposit's own Coulomb field anew at each evaluation", false);
+  cli.add("--coulomb-cache-distance", p.coulomb_cache_distance,
+          "the deposit's cached Coulomb field is updated for a charge that moved this far, in r_p").range(0.0, 1.0);
   cli.add("--max-substeps", p.max_substeps, "cap on particle steps per fluid step").range(1, 1e6);
   cli.add("--stepping", p.stepping, "per-particle rates, or the fully resolved reference").choices({"multi-rate", "single-rate"});
   cli.add("--particle-step", p.particle_step_in_collision, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
@@ -194,7 +201,7 @@ std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
                      "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, adaptive = {}, "
-                     "rest = {} U0 {} F_St{}{}{}{}",
+                     "rest = {} U0 {} F_St{}{}{}{}{}",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
                      p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
@@ -205,7 +212,14 @@ std::string run_identity(const Parameters& p) {
                      p.oscillation_steps == 20.0 ? std::string() : fmt::format(", oscillation_steps = {}", p.oscillation_steps),
                      p.two_level_substeps && p.stepping == "multi-rate" ? ", two_level_substeps = true" : "",
                      p.coulomb_refresh_distance == 0.0 ? std::string()
-                                                       : fmt::format(", coulomb_refresh_distance = {} r_p", p.coulomb_refresh_distance));
+                                                       : fmt::format(", coulomb_refresh_distance = {} r_p", p.coulomb_refresh_distance),
+                     // The deposit's cached Coulomb field (default since the fifteenth session) moves
+                     // the numbers within the refresh distance's own error, as a thread count does:
+                     // named only when it is not the default, so that older runs resume under it.
+                     !p.coulomb_cache ? std::string(", coulomb_cache = off")
+                     : p.coulomb_cache_distance == 0.01
+                         ? std::string()
+                         : fmt::format(", coulomb_cache_distance = {} r_p", p.coulomb_cache_distance));
 }
 
 int main(int argc, char** argv) try {
@@ -286,7 +300,9 @@ int main(int argc, char** argv) try {
     electrostatics::FieldMethodParams field{.method = par.coulomb_method, .periodicity = electrostatics::Periodicity::yz,
                                             .images = electrostatics::image_treatment_from_name(par.coulomb_images),
                                             .box_lo = domain.lo(), .box_hi = domain.hi(), .accuracy = 1e-4,
-                                            .permittivity = par.eps, .expected_charges = 2000};
+                                            .permittivity = par.eps, .expected_charges = 2000,
+                                            .cache_deposited = par.coulomb_cache && par.coulomb_images != "all",
+                                            .cache_tolerance = par.coulomb_cache_distance * rp};
     sim.add_effect<electrostatics::CoulombEffect>(field, coulomb_period, par.coulomb_refresh_distance * rp);
   }
   // The inlet: particles seeded at x = r_p with the gas velocity, injected every 50 collision
@@ -337,8 +353,12 @@ int main(int argc, char** argv) try {
   fmt::print("  {} stepping: particle step {:.3g} s, collision step {:.3g} s, charge {:.3g} C, Coulomb {}, "
              "t_end = {} r_f/U0 = {:.3g} s\n",
              par.stepping, dt_p, dt_c, q,
-             par.coulomb_refresh_distance > 0 ? fmt::format("when a charge has moved {} r_p", par.coulomb_refresh_distance)
-                                              : fmt::format("every {} particle steps", coulomb_period),
+             (par.coulomb_refresh_distance > 0 ? fmt::format("when a charge has moved {} r_p", par.coulomb_refresh_distance)
+                                               : fmt::format("every {} particle steps", coulomb_period)) +
+                 (par.coulomb_cache && par.coulomb_images != "all"
+                      ? fmt::format(" (the deposit's own field cached, updated where a charge moved {} r_p)",
+                                    par.coulomb_cache_distance)
+                      : std::string()),
              par.t_end_tilde, t_end);
 
   // Step 5: the coupled loop; after every fluid step the deposit, N*, snapshots, ΔP, the series

@@ -56,11 +56,31 @@ void CoulombEffect::add_forces(const StepContext&, const ParticleStore& particle
     const auto flags = particles.flags();
     deposited_.resize(n);
     for (std::size_t i = 0; i < n; ++i) deposited_[i] = (flags[i] & flag_deposited) ? 1 : 0;
-    cake_->set_static(deposited_);
+    cake_->set_static(deposited_, particles.id());
   }
   solver_->compute({particles.position(), particles.charge(), particles.radius()}, field_, {});
   const auto q = particles.charge();
   for (std::size_t i = 0; i < n; ++i) sink.force[i] += q[i] * field_[i];  // Eq. 9
+}
+
+// The cache as one byte block (empty without it), so that a run with the cache restarts from
+// a checkpoint without it and the other way round (the cache then filled at the next evaluation).
+void CoulombEffect::save_state(BinaryWriter& out) const {
+  out.write_tag("coulomb cake cache");
+  BinaryWriter cache;
+  if (cake_) cake_->save(cache);
+  out.write_array(std::span<const std::byte>(cache.bytes()));
+}
+
+void CoulombEffect::load_state(BinaryReader& in) {
+  if (in.format_version() != 0 && in.format_version() < 3) return;  // format 2: none saved
+  in.expect_tag("coulomb cake cache");
+  std::vector<std::byte> bytes;
+  in.read_array(bytes);
+  if (!cake_ || bytes.empty()) return;
+  BinaryReader cache(bytes);
+  cake_->load(cache);
+  if (cache.remaining() != 0) throw Error("CoulombEffect::load_state: unread bytes after the cake cache");
 }
 
 }  // namespace clog::electrostatics

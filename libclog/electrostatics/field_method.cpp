@@ -55,12 +55,14 @@ std::size_t fmm_crossover_charges(double accuracy) {
 std::unique_ptr<FieldSolver> make_field_solver(const FieldMethodParams& p) {
   require_accuracy("make_field_solver", p.accuracy);  // one rule, whichever method is picked
   if (p.cache_deposited) {
-    if (p.periodicity != Periodicity::none)
-      throw Error(fmt::format("make_field_solver: cache_deposited works with open boundaries only, "
-                              "not periodicity {}", periodicity_name(p.periodicity)));
+    if (p.periodicity != Periodicity::none && p.images == ImageTreatment::all)
+      throw Error(fmt::format("make_field_solver: cache_deposited works with open boundaries or the finite image "
+                              "sums (images open or shell), not periodicity {} with images all",
+                              periodicity_name(p.periodicity)));
+    require_non_negative("make_field_solver", "cache_tolerance", p.cache_tolerance);
     FieldMethodParams inner = p;
     inner.cache_deposited = false;
-    return std::make_unique<StaticCakeField>(make_field_solver(inner), p.permittivity);
+    return std::make_unique<StaticCakeField>(make_field_solver(inner), p.permittivity, p.cache_tolerance);
   }
   std::string method = p.method;
   if (p.periodicity != Periodicity::none && p.images != ImageTreatment::all) {

@@ -58,14 +58,15 @@ void read_payload(const std::filesystem::path& path, Read&& read, const char* fu
   std::memcpy(&version, data.data() + 8, 4);
   std::memcpy(&size, data.data() + 12, 8);
   std::memcpy(&hash, data.data() + 20, 8);
-  if (version != checkpoint_format_version)
-    throw_out_of_range(where, "format version", version, fmt::format("{}", checkpoint_format_version));
+  if (version < oldest_checkpoint_format_version || version > checkpoint_format_version)
+    throw_out_of_range(where, "format version", version,
+                       fmt::format("{} … {}", oldest_checkpoint_format_version, checkpoint_format_version));
   if (data.size() - header_size != size)
     throw Error(fmt::format("{}: truncated or padded: payload is {} bytes, the header says {}",
                             where, data.size() - header_size, size));
   const std::span<const std::byte> payload(data.data() + header_size, size);
   if (fnv1a64(payload) != hash) throw Error(where + ": corrupted (checksum mismatch)");
-  BinaryReader reader(payload);
+  BinaryReader reader(payload, version);
   read(reader, where);
   if (reader.remaining() != 0)
     throw Error(fmt::format("{}: {} unread bytes after the state", where, reader.remaining()));

@@ -67,7 +67,12 @@ class BinaryWriter {
 /// Reads what a BinaryWriter wrote; every read is bounds-checked (clog::Error on truncation).
 class BinaryReader {
  public:
-  explicit BinaryReader(std::span<const std::byte> bytes) : bytes_(bytes) {}
+  /// `format_version`: that of the file the bytes come from (io::checkpoint_format_version), so
+  /// that a state section added later can be skipped in older files; 0 (in memory): the current.
+  explicit BinaryReader(std::span<const std::byte> bytes, std::uint32_t format_version = 0)
+      : bytes_(bytes), format_version_(format_version) {}
+  /// The format version the bytes were written in; 0: the current one.
+  std::uint32_t format_version() const { return format_version_; }
 
   template <class T>
   T read() {
@@ -103,6 +108,7 @@ class BinaryReader {
   }
   std::span<const std::byte> bytes_;
   std::size_t pos_ = 0;
+  std::uint32_t format_version_;
 };
 
 }  // namespace clog

@@ -30,7 +30,9 @@ class CoulombEffect final : public Effect {
   /// `flag_deposited` are the static set at every evaluation.
   explicit CoulombEffect(const FieldMethodParams& method, int refresh_period = 1, double refresh_displacement = 0.0);
 
-  std::string name() const override { return "coulomb (" + solver_->name() + ")"; }
+  /// "coulomb (<method>)": the sum it evaluates, the same with and without the cake cache (which
+  /// changes the cost, not the definition; the name also tags the effect's checkpoint section).
+  std::string name() const override { return "coulomb (" + (cake_ ? cake_->static_solver() : *solver_).name() + ")"; }
   FieldSet required_fields() const override { return OptionalField::charge; }
   int refresh_period() const override { return refresh_period_; }
   double refresh_displacement() const override { return refresh_displacement_; }
@@ -39,6 +41,10 @@ class CoulombEffect final : public Effect {
   /// (SlabEwald's x range) that does not hold the domain's.
   void bind(const ParticleStore& particles, const Domain& domain) override;
   void add_forces(const StepContext& context, const ParticleStore& particles, ForceSink sink) override;
+  /// The cake cache's state, when there is one (checkpoint format 3; older files have none, and a
+  /// file's cache is skipped by an effect without one).
+  void save_state(BinaryWriter& out) const override;
+  void load_state(BinaryReader& in) override;
 
   /// The field at every particle from the last evaluation, V/m.
   std::span<const Vec3> field() const { return field_; }

@@ -36,10 +36,14 @@ struct FieldMethodParams {
   double permittivity = units::vacuum_permittivity;  ///< ε, F/m
   std::size_t expected_charges = 0;  ///< for "auto": the number of charges it will see
   double reuse_distance = 0.0;  ///< FMM tree reuse, m (FmmParams::reuse_distance)
-  /// Open boundaries only: wrap the method in StaticCakeField, so that the field of the static
-  /// charges is computed once and reused; CoulombEffect marks the particles flagged deposited as
-  /// static at every evaluation.
+  /// Wrap the method in StaticCakeField, so that the field of the static charges is cached and
+  /// updated charge by charge; CoulombEffect marks the particles flagged deposited as static at
+  /// every evaluation. Open boundaries, or a periodicity with images open or shell (the finite
+  /// image sums); not the lattice sums (images all).
   bool cache_deposited = false;
+  /// With cache_deposited: how far a static charge may move before its cached contribution is
+  /// updated, m (StaticCakeField's tolerance; 0: at any motion, exact).
+  double cache_tolerance = 0.0;
 };
 
 /// Above this many charges "auto" picks the FMM over the direct sum in open space, for a
@@ -55,8 +59,8 @@ std::size_t fmm_crossover_charges(double accuracy);
 /// FastMultipole; yz — SlabEwald (classic Ewald below 1000 charges, PME above); xyz — Ewald below
 /// 1000 charges, ParticleMeshEwald above. An explicit method must suit the periodicity: direct and
 /// fmm are open-boundary; ewald and pme are xyz, or yz through SlabEwald. With cache_deposited the
-/// (open-boundary) method computes the static charges' own field inside a StaticCakeField. Throws
-/// Error otherwise.
+/// method (open-boundary, or the image sum) computes the static charges' own field inside a
+/// StaticCakeField. Throws Error otherwise.
 std::unique_ptr<FieldSolver> make_field_solver(const FieldMethodParams& params);
 
 }  // namespace clog::electrostatics

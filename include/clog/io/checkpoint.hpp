@@ -23,12 +23,17 @@
 
 namespace clog::io {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;  ///< 2: the coupled file holds the gas fractions
+/// 2: the coupled file holds the gas fractions; 3: the Coulomb effect holds its cached cake field.
+inline constexpr std::uint32_t checkpoint_format_version = 3;
+/// The oldest version read_checkpoint still reads (a version-2 file restarts with an empty cake
+/// cache, filled at the first evaluation: the run continues statistically, not bit for bit).
+inline constexpr std::uint32_t oldest_checkpoint_format_version = 2;
 
 /// Writes the simulation's state to `path` atomically.
 void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation);
 /// Restores a simulation composed like the one that wrote the file (same domain, effects, inlet).
-/// clog::Error if the file is missing, not a checkpoint, of another version, truncated or
+/// clog::Error if the file is missing, not a checkpoint, of a version outside
+/// [oldest_checkpoint_format_version, checkpoint_format_version], truncated or
 /// corrupted (checksum mismatch); the simulation is left unchanged in those cases.
 void read_checkpoint(const std::filesystem::path& path, Simulation& simulation);
 
