@@ -27,6 +27,18 @@ Index3 high_face(const StaggeredGrid& g, int d, Index3 c) {
   return c;
 }
 
+/// fn(j, k) for every row (fixed j, k) of a box of n[0] × n[1] × n[2] points, the rows in parallel
+/// when the box has at least `min_parallel` points; each row is one call, so the order inside a
+/// row is the serial one.
+template <class Fn>
+void parallel_rows(const Index3& n, std::size_t min_parallel, Fn&& fn) {
+  const auto ny = static_cast<std::size_t>(n[1]);
+  const std::size_t rows = ny * static_cast<std::size_t>(n[2]);
+  const std::size_t points = rows * static_cast<std::size_t>(n[0]);
+  parallel_for(rows, points >= min_parallel ? 0 : rows + 1,
+               [&](std::size_t row) { fn(static_cast<int>(row % ny), static_cast<int>(row / ny)); });
+}
+
 /// f(F, face) for every face of component d whose velocity is unknown, in storage order; rows of
 /// faces (fixed j, k) in parallel when the component has at least `min_parallel` faces. The loops
 /// carry the coordinates, so no face index is ever divided back into them.
@@ -34,10 +46,7 @@ template <class Fn>
 void for_each_unknown_face(const StaggeredGrid& g, const VelocityStencil& st, int d, std::size_t min_parallel,
                            Fn&& fn) {
   const Index3& n = g.faces(d);
-  const auto rows = static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
-  parallel_for(rows, g.face_count(d) >= min_parallel ? 0 : rows + 1, [&](std::size_t row) {
-    const int j = static_cast<int>(row % static_cast<std::size_t>(n[1]));
-    const int k = static_cast<int>(row / static_cast<std::size_t>(n[1]));
+  parallel_rows(n, min_parallel, [&](int j, int k) {
     std::size_t f = g.face_index(d, 0, j, k);
     for (int i = 0; i < n[0]; ++i, ++f)
       if (st.unknown(f) >= 0) fn(Index3{i, j, k}, f);
@@ -59,11 +68,8 @@ void for_each_cell(const StaggeredGrid& g, Fn&& fn) {
 template <class Fn>
 void parallel_for_each_cell(const StaggeredGrid& g, Fn&& fn) {
   const Index3& n = g.cells();
-  const auto rows = static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
-  parallel_for(rows, g.cell_count() >= kParallelFaces ? 0 : rows + 1, [&](std::size_t row) {
-    const int j = static_cast<int>(row % static_cast<std::size_t>(n[1]));
-    const int k = static_cast<int>(row / static_cast<std::size_t>(n[1]));
-    std::size_t c = row * static_cast<std::size_t>(n[0]);
+  parallel_rows(n, kParallelFaces, [&](int j, int k) {
+    std::size_t c = g.cell_index(Index3{0, j, k});
     for (int i = 0; i < n[0]; ++i, ++c) fn(Index3{i, j, k}, c);
   });
 }
@@ -212,10 +218,7 @@ void GasSolver::compute_face_fraction(const CellField& phi, FaceField& phi_face)
     const Index3& fd = grid_.faces(d);
     const int n = grid_.cells(d);
     const bool bounded = !grid_.periodic(d);
-    const auto rows = static_cast<std::size_t>(fd[1]) * static_cast<std::size_t>(fd[2]);
-    parallel_for(rows, grid_.face_count(d) >= kParallelFaces ? 0 : rows + 1, [&](std::size_t row) {
-      const int j = static_cast<int>(row % static_cast<std::size_t>(fd[1]));
-      const int k = static_cast<int>(row / static_cast<std::size_t>(fd[1]));
+    parallel_rows(fd, kParallelFaces, [&](int j, int k) {
       std::size_t f = grid_.face_index(d, 0, j, k);
       for (int i = 0; i < fd[0]; ++i, ++f) {
         const Index3 F{i, j, k};

@@ -68,15 +68,22 @@ void interior_row(int nx, const double* __restrict diag, const double* __restric
   }
 }
 
+/// fn(j, k) for every row (fixed j, k) of a box of n cells, the rows in parallel when the work
+/// spans more than kParallelCells cells (`work`: the box's, or the finer grid's a row reads).
+template <class Fn>
+void parallel_rows(const Index3& n, std::size_t work, Fn&& fn) {
+  const auto ny = static_cast<std::size_t>(n[1]);
+  const std::size_t rows = ny * static_cast<std::size_t>(n[2]);
+  parallel_for(rows, work > kParallelCells ? 0 : rows + 1,
+               [&](std::size_t row) { fn(static_cast<int>(row % ny), static_cast<int>(row / ny)); });
+}
+
 /// coarse = Pᵀ fine for the piecewise-constant prolongation: each coarse node the sum of its
 /// children (shift[a] = 1 where axis a was halved). Coarse rows in parallel on a large fine level;
 /// every coarse node adds its children in the order of a serial sweep over the fine grid.
 void restrict_sum(const Index3& nf, const Index3& nc, const std::array<int, 3>& shift, const double* fine,
                   double* coarse) {
-  const std::size_t rows = static_cast<std::size_t>(nc[1]) * static_cast<std::size_t>(nc[2]);
-  parallel_for(rows, volume(nf) > kParallelCells ? 0 : rows + 1, [&](std::size_t row) {
-    const int jc = static_cast<int>(row % static_cast<std::size_t>(nc[1]));
-    const int kc = static_cast<int>(row / static_cast<std::size_t>(nc[1]));
+  parallel_rows(nc, volume(nf), [&](int jc, int kc) {
     double* coarse_row = coarse + linear(nc, 0, jc, kc);
     std::fill(coarse_row, coarse_row + nc[0], 0.0);
     for (int k = kc << shift[2]; k < std::min(nf[2], (kc + 1) << shift[2]); ++k)
@@ -205,9 +212,7 @@ void MultigridCG::compute_diagonals() {
     // diag = e_c + Σ K_f over the faces with a neighbour across, added axis by axis, low face first.
     level.diag.resize(volume(op.cells));
     const Index3& n = op.cells;
-    const std::size_t rows = static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
-    parallel_for(rows, volume(n) > kParallelCells ? 0 : rows + 1, [&](std::size_t kj) {
-      const int k = static_cast<int>(kj / static_cast<std::size_t>(n[1])), j = static_cast<int>(kj % static_cast<std::size_t>(n[1]));
+    parallel_rows(n, volume(n), [&](int j, int k) {
       const std::size_t row = linear(n, 0, j, k);
       const RowCouplings c = row_couplings(op, j, k);
       for (int i = 0; i < n[0]; ++i) {
@@ -230,10 +235,8 @@ void MultigridCG::apply_rows(const Level& level, const double* x, double* y, Fin
   // end nodes need care, so the inner loop is branch-free and vectorises. finish_row(first, count)
   // then works on the row of y while it is in cache (a Jacobi update, or nothing).
   const CellOperator& op = level.op;
-  const int nx = op.cells[0], ny = op.cells[1], nz = op.cells[2];
-  const std::size_t rows = static_cast<std::size_t>(nz) * static_cast<std::size_t>(ny);
-  parallel_for(rows, volume(op.cells) > kParallelCells ? 0 : rows + 1, [&](std::size_t kj) {
-    const int k = static_cast<int>(kj / static_cast<std::size_t>(ny)), j = static_cast<int>(kj % static_cast<std::size_t>(ny));
+  const int nx = op.cells[0];
+  parallel_rows(op.cells, volume(op.cells), [&](int j, int k) {
     const RowCouplings c = row_couplings(op, j, k);
     const double *kx = c.kx, *ky_lo = c.ky_lo, *ky_hi = c.ky_hi, *kz_lo = c.kz_lo, *kz_hi = c.kz_hi;
     const double* xc = x + linear(op.cells, 0, j, k);
@@ -395,9 +398,7 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
   v_cycle(l + 1, coarse.x.data(), coarse.b.data());
   // x += (coarse correction) · P x_c on the active nodes, fine rows in parallel.
   const double correction = settings_.coarse_correction;
-  const std::size_t rows = static_cast<std::size_t>(nf[1]) * static_cast<std::size_t>(nf[2]);
-  parallel_for(rows, volume(nf) > kParallelCells ? 0 : rows + 1, [&](std::size_t kj) {
-    const int k = static_cast<int>(kj / static_cast<std::size_t>(nf[1])), j = static_cast<int>(kj % static_cast<std::size_t>(nf[1]));
+  parallel_rows(nf, volume(nf), [&](int j, int k) {
     const std::size_t row = linear(nf, 0, j, k);
     const double* coarse_row = coarse.x.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
     for (int i = 0; i < nf[0]; ++i)
