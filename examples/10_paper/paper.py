@@ -41,7 +41,7 @@ FIGURES = {  # name: (its runs, its measurements on their snapshots, its plot)
     "fig3": (kappa_series.kappa_runs, None, kappa_series.kappa_plot),
     "capture": (lambda quick: structures.structure_runs(quick, [(480.0, 0.0)] + list(structures.SERIES2)),
                 structures.capture_measurements, lambda out, runs, plt, quick: structures.capture_plots(out, quick, plt)),
-    "fig8": (lambda quick: structures.structure_runs(quick, structures.FIG8), structures.voronoi_measurements,
+    "fig8": (structures.fig8_runs, structures.voronoi_measurements,
              lambda out, runs, plt, quick: structures.voronoi_plot(out, quick, plt)),
     "adhesion": (adhesion_threshold.adhesion_runs, None, adhesion_threshold.adhesion_plot),
 }

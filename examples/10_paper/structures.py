@@ -1,8 +1,8 @@
 """Figs. 5, 6, 8, 9 and Tables II-III of the paper: measurements on frozen deposits ("structures").
 
-The structure runs are the scene at Ad = 32, 480 x kappa_q = 0, 0.035, 0.079 (seed 1), each run
-until N_dep = 1500 and writing snapshots (the deposit and the gas) at the N_dep of FULL.snapshots. On
-the snapshots:
+The structure runs are the scene at Ad = 32, 480 x kappa_q = 0, 0.035, 0.079 (seed 1; Fig. 8 also
+seeds 2 and 3), each run until N_dep = 1500 and writing snapshots (the deposit and the gas) at the
+N_dep of FULL.snapshots. On the snapshots:
   Series 1 (Table II; Fig. 6): the structures of the basic clogging case (Ad = 480, kappa_q = 0),
     N_dep = 0 ... 800, each measured at kappa_q = 0, 0.035, 0.079, 0.107, 0.14 (test particles
     and deposit charged alike): eta(N_dep) and eta(kappa_q)/eta(0).
@@ -11,7 +11,9 @@ the snapshots:
   Series 2 (Table II; Fig. 9a, Table III): the structures of Ad = 32, 480 x kappa_q = 0, 0.079,
     measured at kappa_q = 0, fitted with Eq. 16, eta = chi exp(-N_c/N_dep) + eta0.
   Fig. 8: phi_L (Voronoi) histograms in bins of 0.1 and means at N_dep = 500, 1000, 1500 for
-    Ad = 32, 480 x kappa_q = 0, 0.035, 0.079.
+    Ad = 32, 480 x kappa_q = 0, 0.035, 0.079, averaged over the seeds whose structure reached that
+    N_dep (mean +- s.d. of the seeds' means); the Ad = 480 seeds are run first (minutes each), the
+    Ad = 32 ones (hours) after.
 The capture measurement is clog_capture (example 06) on the run's own gas and deposit, 15 x 20
 nodal release points; phi_L is clog_voronoi (example 05) with the fiber and its periodic image.
 """
@@ -27,6 +29,7 @@ from tables import write_csv
 SERIES1_KAPPAS = (0.0, 0.035, 0.079, 0.107, 0.14)
 SERIES2 = ((32.0, 0.0), (32.0, 0.079), (480.0, 0.0), (480.0, 0.079))
 FIG8 = tuple((ad, k) for ad in (32.0, 480.0) for k in (0.0, 0.035, 0.079))
+FIG8_SEEDS = (1, 2, 3)
 FIG5_KAPPAS = (0.0, 0.079)
 
 
@@ -52,15 +55,27 @@ def plan(quick):
     return QUICK if quick else FULL
 
 
-def structure_run(figure, adhesion, kappa_q, quick):
+def structure_run(figure, adhesion, kappa_q, quick, seed=1):
     setup = plan(quick)
-    return campaign.scene_run(figure, kappa_q, 1, setup.t_max, setup.radius_um, adhesion,
+    return campaign.scene_run(figure, kappa_q, seed, setup.t_max, setup.radius_um, adhesion,
                               ["--stop-at-deposit", str(setup.snapshots[-1]), "--snapshots", ",".join(map(str, setup.snapshots))],
                               kind="structure")
 
 
 def structure_runs(quick, cases):
     return [structure_run("structures", ad, k, quick) for ad, k in cases]
+
+
+def fig8_cases(quick):
+    """(Ad, kappa_q, seed) of Fig. 8, in the order they run: every seed at Ad = 480 (minutes each),
+    then at Ad = 32 (hours each; seed 1 is the structures' own); the quick mode seed 1 only."""
+    seeds = (1,) if quick else FIG8_SEEDS
+    cases = [(ad, k, s) for ad, k in FIG8 for s in seeds]
+    return sorted(cases, key=lambda c: (c[0] != 480.0, c[2]))
+
+
+def fig8_runs(quick):
+    return [structure_run("fig8", ad, k, quick, s) for ad, k, s in fig8_cases(quick)]
 
 
 def snapshot(out, run, n_dep):
@@ -315,32 +330,49 @@ def histogram(raw):
 
 
 def voronoi_measurements(out, quick):
-    return [voronoi_measurement(out, structure_run("fig8", ad, k, quick), n) for ad, k in FIG8 for n in plan(quick).fig8_ndep]
+    return [voronoi_measurement(out, run, n) for run in fig8_runs(quick) for n in plan(quick).fig8_ndep]
 
 
 def voronoi_plot(out, quick, plt):
+    """Fig. 8(a): per structure and N_dep the histogram averaged over the seeds measured there, and
+    the mean phi_L as mean +- s.d. of the seeds' means (fig8.csv: exactly what is drawn;
+    fig8_seeds.csv: each seed's mean)."""
     out = Path(out)
     fig8_ndep = plan(quick).fig8_ndep
     fig, axes = plt.subplots(2, 3, figsize=(11, 6), sharex=True, sharey=True)
-    rows = []
+    rows, seed_rows = [], []
     for ax, (ad, k) in zip(axes.flat, FIG8):
-        run = structure_run("fig8", ad, k, quick)
         for j, n in enumerate(fig8_ndep):
-            path = out / "measurements" / f"fig8_{run.run_id}_ndep_{n}.csv"
-            if not path.exists():
+            measured = []  # (seed, its table) of each seed whose structure reached N_dep = n
+            for _, _, seed in (c for c in fig8_cases(quick) if c[:2] == (ad, k)):
+                run = structure_run("fig8", ad, k, quick, seed)
+                path = out / "measurements" / f"fig8_{run.run_id}_ndep_{n}.csv"
+                if not path.exists():
+                    continue
+                with open(path) as f:
+                    table = list(csv.DictReader(line for line in f if not line.startswith("#")))
+                if int(table[0]["particles_inside"]):
+                    measured.append((seed, table))
+            if not measured:
                 continue
-            with open(path) as f:
-                table = list(csv.DictReader(line for line in f if not line.startswith("#")))
-            total, inside = int(table[0]["particles"]), int(table[0]["particles_inside"])
-            if not inside:
-                continue
-            mean = float(table[0]["mean_phi_local_inside"])
-            fractions = [int(r["count_inside"]) / inside for r in table]
-            ax.plot([b + 0.05 for b in BINS[:-1]], fractions, "o-", ms=3, color=f"C{j}",
-                    label=f"N_dep = {n} ({inside} of {total} inside)")
+            fractions = [[int(r["count_inside"]) / int(r["particles_inside"]) for r in t] for _, t in measured]
+            means = [float(t[0]["mean_phi_local_inside"]) for _, t in measured]
+            mean_fraction = [statistics.mean(col) for col in zip(*fractions)]
+            sd_fraction = [statistics.stdev(col) if len(col) > 1 else 0.0 for col in zip(*fractions)]
+            mean = statistics.mean(means)
+            sd = statistics.stdev(means) if len(means) > 1 else 0.0
+            seeds = "+".join(str(seed) for seed, _ in measured)
+            ax.errorbar([b + 0.05 for b in BINS[:-1]], mean_fraction, yerr=sd_fraction if len(means) > 1 else None,
+                        fmt="o-", ms=3, capsize=2, color=f"C{j}",
+                        label=f"N_dep = {n}: " + (rf"$\bar\phi_L$ = {mean:.3f} ± {sd:.3f} ({len(means)} seeds)"
+                                                  if len(means) > 1 else rf"$\bar\phi_L$ = {mean:.3f} (seed {seeds})"))
             ax.axvline(mean, color=f"C{j}", ls="--", lw=0.8)
-            rows += [[f"{ad:g}", f"{k:g}", n, r["bin_low"], r["bin_high"], r["count_inside"], f"{int(r['count_inside']) / inside:.4f}",
-                      f"{mean:.4f}", r["count"], r["mean_phi_local"]] for r in table]
+            for i in range(10):
+                rows.append([f"{ad:g}", f"{k:g}", n, seeds, BINS[i], BINS[i + 1], f"{mean_fraction[i]:.4f}",
+                             f"{sd_fraction[i]:.4f}", sum(int(t[i]["count_inside"]) for _, t in measured),
+                             f"{mean:.4f}", f"{sd:.4f}"])
+            seed_rows += [[f"{ad:g}", f"{k:g}", n, seed, t[0]["particles_inside"], t[0]["mean_phi_local_inside"],
+                           t[0]["particles"], t[0]["mean_phi_local"]] for seed, t in measured]
         ax.set_title(rf"Ad = {ad:g}, $\kappa_q$ = {k:g}", fontsize=9)
         ax.legend(fontsize=6)
     for ax in axes[-1]:
@@ -348,11 +380,16 @@ def voronoi_plot(out, quick, plt):
     for ax in axes[:, 0]:
         ax.set_ylabel("fraction of the deposit")
     fig.suptitle("Fig. 8(a): local volume fraction of the deposited particles inside the deposit "
-                 "(radical Voronoi, fiber cut out; cells reaching the inlet or outlet plane left out)", fontsize=9)
+                 "(radical Voronoi, fiber cut out; cells reaching the inlet or outlet plane left out;\n"
+                 "mean over the seeds measured, bars: their s.d.)", fontsize=9)
     fig.tight_layout()
     fig.savefig(out / "fig8.png", dpi=130)
-    write_csv(out / "fig8.csv", ["adhesion", "kappa_q", "n_dep", "bin_low", "bin_high", "count_inside", "fraction_inside",
-                                 "mean_phi_local_inside", "count_all", "mean_phi_local_all"],
-              rows, "Fig. 8(a): phi_L histograms of the deposit at three N_dep (inside the deposit; and of every deposited "
-                    "particle), the means over the finite cells")
+    write_csv(out / "fig8.csv", ["adhesion", "kappa_q", "n_dep", "seeds", "bin_low", "bin_high", "fraction_inside",
+                                 "fraction_inside_sd", "count_inside", "mean_phi_local_inside", "mean_phi_local_inside_sd"],
+              rows, "Fig. 8(a): phi_L histograms of the deposit at three N_dep (inside the deposit), the fractions and "
+                    "mean phi_L averaged over the seeds listed (s.d. over them)")
+    write_csv(out / "fig8_seeds.csv", ["adhesion", "kappa_q", "n_dep", "seed", "particles_inside",
+                                       "mean_phi_local_inside", "particles", "mean_phi_local"],
+              seed_rows, "Fig. 8: each seed's deposit at each N_dep, its mean phi_L inside the deposit and over every "
+                         "deposited particle (finite cells)")
     print(f"fig8: wrote fig8.png/csv in {out}")
