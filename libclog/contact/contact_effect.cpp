@@ -28,6 +28,8 @@ constexpr std::size_t parallel_threshold = 4096;       // particles
 // slots two threads gain (the clogging scene's sets of 500 … 5 000 slots; 4096 before, where its
 // contact stage did not scale: 1.5× faster on two threads at t~ = 120 since)
 constexpr std::size_t parallel_pair_threshold = 512;
+// members whose per-thread sums are added in parallel (a few ns each against ~1 µs for a region)
+constexpr std::size_t parallel_targets = 1024;
 constexpr double infinite = std::numeric_limits<double>::infinity();
 constexpr std::uint64_t max_walls = 64;
 }  // namespace
@@ -335,7 +337,7 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
         }
       };
       if (every) parallel_for(n, 0, add);
-      else for (std::uint32_t i : targets) add(i);
+      else parallel_for(targets.size(), parallel_targets, [&](std::size_t s) { add(targets[s]); });
     }
     pair_contacts_ = 0;
     for (std::size_t c : thread_contacts_) pair_contacts_ += c;

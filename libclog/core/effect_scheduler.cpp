@@ -12,22 +12,28 @@ namespace clog {
 
 namespace {
 
-// Index of the first non-finite entry, or n.
-std::size_t first_non_finite(std::span<const Vec3> v) {
+// Index of the first non-finite entry (of those in `only`, when not null), or v.size().
+std::size_t first_non_finite(std::span<const Vec3> v, const CollisionSet* only) {
   const std::size_t n = v.size();
+  if (n == 0) return n;  // no such field (torque)
   bool bad = false;
-  for (std::size_t i = 0; i < n; ++i) bad |= !std::isfinite(v[i][0] + v[i][1] + v[i][2]);
+  if (only == nullptr) {
+    for (std::size_t i = 0; i < n; ++i) bad |= !std::isfinite(v[i][0] + v[i][1] + v[i][2]);
+  } else {
+    for (std::uint32_t i : only->members) bad |= !std::isfinite(v[i][0] + v[i][1] + v[i][2]);
+  }
   if (!bad) return n;  // the common case is one branch-free pass
   for (std::size_t i = 0; i < n; ++i)
-    if (!v[i].allFinite()) return i;
+    if ((only == nullptr || only->member[i]) && !v[i].allFinite()) return i;
   return n;
 }
 
 }  // namespace
 
-void check_finite(const ForceSink& sink, const ParticleStore& particles, const std::string& who) {
+void check_finite(const ForceSink& sink, const ParticleStore& particles, const std::string& who,
+                  const CollisionSet* members) {
   for (auto [field, values] : {std::pair{"force", sink.force}, std::pair{"torque", sink.torque}}) {
-    const std::size_t i = first_non_finite(values);
+    const std::size_t i = first_non_finite(values, members);
     if (i < values.size())
       throw Error(fmt::format(
           "{}: non-finite {} ({}, {}, {}) on particle {} (id {}) at x = ({:.6g}, {:.6g}, {:.6g}) m",
@@ -86,7 +92,7 @@ void EffectScheduler::add_slot(Slot& slot, const StepContext& context, const Par
   const std::string& who = slot.effect->name();
   if (slot.period == 1 && slot.displacement == 0.0) {
     slot.effect->add_forces(context, particles, sink);
-    check_finite(sink, particles, who);
+    check_finite(sink, particles, who, context.collision_set);
     return;
   }
   const std::size_t n = particles.size();

@@ -64,7 +64,10 @@ class EffectScheduler {
   std::vector<Slot> slots_;
 };
 
-/// Throws clog::Error if a force/torque in `sink` is not finite, naming `who` and the particle.
-void check_finite(const ForceSink& sink, const ParticleStore& particles, const std::string& who);
+/// Throws clog::Error if a force/torque in `sink` is not finite, naming `who` and the particle:
+/// every particle's, or only those of `members` when given (a collision set's evaluation writes
+/// its members alone, and the rest of its buffer is not read).
+void check_finite(const ForceSink& sink, const ParticleStore& particles, const std::string& who,
+                  const CollisionSet* members = nullptr);
 
 }  // namespace clog
