@@ -107,6 +107,20 @@ TEST_CASE("a non-finite force stops the step naming the effect and the particle"
                                     Catch::Contains("id 3"));
 }
 
+TEST_CASE("a collision set's evaluation is checked on its members, which alone it writes") {
+  auto sim = small_scene(3);
+  std::vector<Vec3> force(3, Vec3::Zero()), torque(3, Vec3::Zero());
+  force[2][0] = std::numeric_limits<double>::infinity();  // a stale entry of a non-member
+  const std::vector<std::uint32_t> members{0, 1};
+  const std::vector<std::uint8_t> member{1, 1, 0};
+  const CollisionSet set{members, member, 1};
+  CHECK_NOTHROW(check_finite({force, torque}, sim.particles(), "contact", &set));
+  CHECK_THROWS_WITH(check_finite({force, torque}, sim.particles(), "contact"), Catch::Contains("id 2"));
+  torque[1][2] = std::numeric_limits<double>::quiet_NaN();  // a member's
+  CHECK_THROWS_WITH(check_finite({force, torque}, sim.particles(), "contact", &set),
+                    Catch::Contains("contact: non-finite torque") && Catch::Contains("particle 1"));
+}
+
 TEST_CASE("stable time step is the smallest hint of the effects") {
   auto sim = small_scene(1);
   CHECK_FALSE(sim.stable_time_step().has_value());
