@@ -7,17 +7,11 @@
 #include <fmt/format.h>
 
 #include "clog/core/error.hpp"
-#include "clog/core/parallel.hpp"
 #include "clog/core/simulation.hpp"
 
 namespace clog {
 
 namespace {
-
-// Colliding particles kicked and drifted in parallel from this many: ~10 ns of work each against
-// ~1 µs for a parallel region (the clogged pore's 2 000 … 3 000 every sub-step; serial, they kept
-// the second thread waiting for a fifth of the contact stage's time).
-constexpr std::size_t parallel_members = 1024;
 
 // x += h v (wrapped) and, with orientations, q ← exp(h Ω/2) q: one particle's drift.
 void drift_one(ParticleStore& p, const Domain& domain, std::size_t i, double h) {
@@ -235,11 +229,11 @@ void Simulation::kick_free(double h) {
   }
 }
 
-void Simulation::kick_colliding(double h, double drift) {
-  kick_members(h, particles_.collision_force(), particles_.collision_torque(), true, drift);
+void Simulation::kick_colliding(double h) {
+  kick_members(h, particles_.collision_force(), particles_.collision_torque(), true);
 }
 
-void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<const Vec3> Mc, bool held, double drift) {
+void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<const Vec3> Mc, bool held) {
   auto v = particles_.velocity();
   auto w = particles_.angular_velocity();
   const auto m = particles_.mass();
@@ -247,12 +241,10 @@ void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<cons
   const auto F = particles_.force();
   const auto M = particles_.torque();
   const bool torque = particles_.has(OptionalField::torque);
-  parallel_for(members_.size(), parallel_members, [&](std::size_t s) {
-    const std::uint32_t i = members_[s];
+  for (std::uint32_t i : members_) {
     v[i] += (h / m[i]) * (held ? Vec3(Fc[i] + F[i]) : Fc[i]);
     if (torque) w[i] += (h / I[i]) * (held ? Vec3(Mc[i] + M[i]) : Mc[i]);
-    if (drift != 0.0) drift_one(particles_, domain_, i, drift);
-  });
+  }
 }
 
 Simulation::SubstepPlan Simulation::plan_substeps(double dt) {
@@ -296,7 +288,8 @@ void Simulation::substep_one_level(double dt, int substeps, const CollisionSet& 
   for (int s = 0; s < substeps; ++s) {
     {
       ScopedTimer timer(timers_, timer_integrate_);
-      kick_colliding(0.5 * dc, dc);
+      kick_colliding(0.5 * dc);
+      for (std::uint32_t i : members_) drift_one(particles_, domain_, i, dc);
     }
     compute_fast_forces(set, time_ + (s + 1) * dc, step_ + 1, dc);
     ScopedTimer timer(timers_, timer_integrate_);
@@ -333,7 +326,8 @@ void Simulation::substep_two_levels(double dt, const SubstepPlan& plan) {
     for (int f = 0; f < n; ++f) {
       {
         ScopedTimer timer(timers_, timer_integrate_);
-        kick_members(0.5 * h, Ff, Mf, false, h);
+        kick_members(0.5 * h, Ff, Mf, false);
+        for (std::uint32_t i : members_) drift_one(particles_, domain_, i, h);
       }
       compute_fast_forces(fine, time_ + (c * n + f + 1) * h, step_ + 1, h);
       ScopedTimer timer(timers_, timer_integrate_);

@@ -141,12 +141,11 @@ class Simulation {
   // Multi-rate half-kicks: the free particles under the slow forces; the colliding ones under
   // their contact forces plus the held slow forces.
   void kick_free(double h);
-  void kick_colliding(double h, double drift = 0.0);
+  void kick_colliding(double h);
   // v += h F / m (and ω += h M / I) on the colliding particles, from a collision-force buffer,
-  // plus the held slow forces when `held`; then, with drift > 0, x += drift · v (the particles
-  // in parallel from a thousand: each is independent of the others).
-  void kick_members(double h, std::span<const Vec3> force, std::span<const Vec3> torque, bool held,
-                    double drift = 0.0);
+  // plus the held slow forces when `held` (serial: in parallel, or fused with the drift, it was
+  // slower on the scene, benchmarks/README.md).
+  void kick_members(double h, std::span<const Vec3> force, std::span<const Vec3> torque, bool held);
   // Multi-rate: the sub-steps of this particle step from the members' needs (the file comment of
   // multi_rate.hpp, "Sub-step" and "Two levels"); marks fine_ when it splits into two levels.
   struct SubstepPlan {
