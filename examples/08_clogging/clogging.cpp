@@ -112,6 +112,7 @@ struct Parameters {
   std::string restart;
   bool quiet = false;
   double rf() const { return 10 * rp; }
+  bool caches_deposit() const { return coulomb_cache && coulomb_images != "all"; }  // the lattice sum has no cache
   double time_unit() const { return rf() / U0; }  // r_f / U0, s
 };
 
@@ -301,7 +302,7 @@ int main(int argc, char** argv) try {
                                             .images = electrostatics::image_treatment_from_name(par.coulomb_images),
                                             .box_lo = domain.lo(), .box_hi = domain.hi(), .accuracy = 1e-4,
                                             .permittivity = par.eps, .expected_charges = 2000,
-                                            .cache_deposited = par.coulomb_cache && par.coulomb_images != "all",
+                                            .cache_deposited = par.caches_deposit(),
                                             .cache_tolerance = par.coulomb_cache_distance * rp};
     sim.add_effect<electrostatics::CoulombEffect>(field, coulomb_period, par.coulomb_refresh_distance * rp);
   }
@@ -355,7 +356,7 @@ int main(int argc, char** argv) try {
              par.stepping, dt_p, dt_c, q,
              (par.coulomb_refresh_distance > 0 ? fmt::format("when a charge has moved {} r_p", par.coulomb_refresh_distance)
                                                : fmt::format("every {} particle steps", coulomb_period)) +
-                 (par.coulomb_cache && par.coulomb_images != "all"
+                 (par.caches_deposit()
                       ? fmt::format(" (the deposit's own field cached, updated where a charge moved {} r_p)",
                                     par.coulomb_cache_distance)
                       : std::string()),

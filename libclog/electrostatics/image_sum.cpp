@@ -51,18 +51,22 @@ FieldBoundaries ImageSum::boundaries() const {
   return b;
 }
 
+void ImageSum::require_in_period_box(std::string_view who, std::span<const Vec3> positions) const {
+  if (params_.images != ImageTreatment::shell) return;
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    for (int a = 0; a < 3; ++a)
+      if (params_.periodic[a] && !(positions[i][a] >= params_.box_lo[a] && positions[i][a] <= params_.box_hi[a]))
+        throw Error(fmt::format("{} (shell): charge {} at {} = {} is outside the period box [{}, {}] (wrap the "
+                                "positions into the domain)",
+                                who, i, "xyz"[a], positions[i][a], params_.box_lo[a], params_.box_hi[a]));
+}
+
 void ImageSum::compute(const ChargeSet& c, std::span<Vec3> field, std::span<double> potential) {
   check_charge_set("ImageSum::compute", c, field, potential);
   const std::size_t n = c.position.size();
   const bool spheres = !c.radius.empty();
   const bool shell = params_.images == ImageTreatment::shell;
-  if (shell)  // the shell's images are those of the stored positions, which must lie in the box
-    for (std::size_t i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a)
-        if (params_.periodic[a] && !(c.position[i][a] >= params_.box_lo[a] && c.position[i][a] <= params_.box_hi[a]))
-          throw Error(fmt::format("ImageSum (shell): charge {} at {} = {} is outside the period box "
-                                  "[{}, {}] (wrap the positions into the domain)",
-                                  i, "xyz"[a], c.position[i][a], params_.box_lo[a], params_.box_hi[a]));
+  require_in_period_box("ImageSum", c.position);
   const std::size_t ns = shifts_.size() * n;  // sources: every charge at every shift
   if (soa_.size() < 5 * ns + 4 * n) soa_.resize(5 * ns + 4 * n);
   double* x = soa_.data();

@@ -41,7 +41,7 @@ StaticCakeField::StaticCakeField(std::unique_ptr<FieldSolver> static_solver, dou
   require_non_negative("StaticCakeField", "tolerance", tolerance);
   const FieldBoundaries b = static_solver_->boundaries();
   if (b.periodic == std::array<bool, 3>{false, false, false}) return;
-  const auto* images = dynamic_cast<const ImageSum*>(static_solver_.get());
+  const auto* images = image_sum_ = dynamic_cast<const ImageSum*>(static_solver_.get());
   if (images == nullptr)
     throw Error(fmt::format("StaticCakeField: the static solver '{}' is a periodic lattice sum; the cache sums the "
                             "mobile charges directly, so it takes open solvers and the finite image sums (ImageSum, "
@@ -269,15 +269,7 @@ void StaticCakeField::compute(const ChargeSet& c, std::span<Vec3> field, std::sp
   if (!is_static_.empty() && is_static_.size() != n)
     throw Error(fmt::format("StaticCakeField::compute: {} static flags for {} charges", is_static_.size(), n));
   const bool spheres = !c.radius.empty();
-  if (shifts_.size() > 1) {  // the shell's images are those of the stored positions, in the box
-    const FieldBoundaries b = static_solver_->boundaries();
-    for (std::size_t i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a)
-        if (b.periodic[a] && !(c.position[i][a] >= b.lo[a] && c.position[i][a] <= b.hi[a]))
-          throw Error(fmt::format("StaticCakeField (shell images): charge {} at {} = {} is outside the period box "
-                                  "[{}, {}] (wrap the positions into the domain)",
-                                  i, "xyz"[a], c.position[i][a], b.lo[a], b.hi[a]));
-  }
+  if (image_sum_) image_sum_->require_in_period_box("StaticCakeField", c.position);  // the mobile ones too
 
   // 1. Which charges are static; the cache brought up to date with them.
   static_index_.clear();

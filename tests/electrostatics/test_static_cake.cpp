@@ -231,6 +231,14 @@ TEST_CASE("static cake cache: bad input") {
   cache.set_static(both, same);
   CHECK_THROWS_WITH(cache.compute({x, q, {}}, E, {}), Catch::Contains("the id 4 is given to two static charges"));
   CHECK_THROWS_WITH(cache.set_static(both, std::vector<std::uint64_t>{1}), Catch::Contains("1 ids for 2 static flags"));
+  // shell images: a mobile charge outside the period box is refused, as by the image sum itself
+  StaticCakeField shell(std::make_unique<ImageSum>(ImageSumParams{.images = ImageTreatment::shell,
+                                                                  .box_hi = Vec3(1e-5, 1e-5, 1e-5),
+                                                                  .permittivity = eps}),
+                        eps);
+  std::vector<Vec3> wrapped{Vec3(1e-6, 2e-6, 3e-6), Vec3(2e-6, 1.2e-5, 3e-6)};
+  CHECK_THROWS_WITH(shell.compute({wrapped, q, {}}, E, {}),
+                    Catch::Contains("StaticCakeField (shell): charge 1 at y") && Catch::Contains("outside the period box"));
 }
 
 namespace {

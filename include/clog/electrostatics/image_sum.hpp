@@ -5,6 +5,8 @@
 /// (ImageTreatment::shell). Exact for its definition (no approximation, no accuracy knob).
 
 #include <array>
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "clog/core/units.hpp"
@@ -43,6 +45,10 @@ class ImageSum final : public FieldSolver {
   const ImageSumParams& params() const { return params_; }
   /// The image shifts s of the shell treatment (the zero shift first); {0} for open.
   const std::vector<Vec3>& shifts() const { return shifts_; }
+  /// Shell treatment: clog::Error, naming `who`, the charge and the coordinate, unless every
+  /// position lies in the period box on the periodic axes (the shell's images are those of the
+  /// stored positions); nothing for open.
+  void require_in_period_box(std::string_view who, std::span<const Vec3> positions) const;
 
  private:
   ImageSumParams params_;

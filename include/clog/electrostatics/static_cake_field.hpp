@@ -16,6 +16,8 @@
 
 namespace clog::electrostatics {
 
+class ImageSum;
+
 /// E_i = E_i^{static sources} + E_i^{mobile sources} (superposition, the paper's Eq. 9), with the
 /// boundaries of `static_solver`: open (DirectSum, FastMultipole) or a finite image sum (ImageSum,
 /// images open or shell, in a periodic domain; the lattice sums are refused).
@@ -102,6 +104,7 @@ class StaticCakeField final : public FieldSolver {
   double coulomb_constant_, tolerance_;
   // the images of the static solver: the minimum image along the periodic axes (ImageSum open),
   // or the sources replicated at every shift (ImageSum shell; {0} otherwise)
+  const ImageSum* image_sum_ = nullptr;  // the static solver, when it is an image sum
   bool minimum_image_ = false;
   double period_[3] = {0, 0, 0};
   std::vector<Vec3> shifts_{Vec3::Zero()};
