@@ -1,5 +1,6 @@
 clog_add_module(contact
   SOURCES
+    contact_batch.cpp
     contact_effect.cpp
     contact_laws.cpp
     contact_model.cpp

@@ -13,6 +13,7 @@
 #include "clog/core/parallel.hpp"
 #include "clog/core/serialization.hpp"
 #include "clog/core/wall.hpp"
+#include "contact_batch.hpp"
 
 namespace clog {
 // ContactState is three plain vectors and a double: stored as its bytes in checkpoints.
@@ -265,40 +266,39 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
   const Material& mat = params_.particles;
   const ContactLaws& laws = params_.laws;
 
-  // One pair of the list (slot k, i < j in list order): its force and torques, or nothing when it
-  // neither touches nor holds a neck. Returns whether the pair is in contact.
-  // `model` is std::integral_constant<NormalModel, N>: the normal model is chosen once, outside
-  // the pair loops (with_normal_model below), and evaluate_contact<N> has no branch on it.
-  auto pair_force = [&](auto model, std::size_t i, std::uint32_t j, std::uint32_t k, ContactResult& res) {
+  // One pair of the list (slot k, i < j in list order): added to the thread's batch when it touches
+  // or holds a neck (true), else its contact, if any, ends (false).
+  auto find_contact = [&](std::size_t i, std::uint32_t j, std::uint32_t k, ContactBatch& batch) {
     const Vec3 d = context.domain.displacement(x[i], x[j]);
-    const double touch = r[i] + r[j];
-    // The common case: apart and not attached; decided without a square root.
-    if (!active_[k] && d.squaredNorm() > touch * touch) return false;
-    const double distance = d.norm();
-    const double overlap = touch - distance;
+    const double touch = r[i] + r[j], distance2 = d.squaredNorm();
+    // The common case: apart and not attached.
+    if (!active_[k] && distance2 > touch * touch) return false;
     // The pair's constants (R, m*, F_C, a_0, δ_C, ...) are derived once per list slot: the pair
     // and its radii do not change until the list is rebuilt.
     if (!constants_ready_[k]) {
       pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), laws);
       constants_ready_[k] = 1;
     }
-    const ContactConstants& c = pair_constants_[k];
-    if (!in_contact(overlap, active_[k] != 0, c)) {
+    // Decided on the squared distance: the square root and the normal are the batch's, four at a time.
+    if (!in_contact_at(distance2, touch, active_[k] != 0, pair_constants_[k])) {
       if (advance) {
         active_[k] = 0;  // the neck broke: the contact and its history end
         pair_state_[k] = ContactState{};
       }
       return false;
     }
-    const ContactKinematics kin{d / distance, overlap, v[i] - v[j], w[i], w[j], r[i], r[j]};
-    if (advance) {
-      active_[k] = 1;
-      res = evaluate_contact<decltype(model)::value>(c, laws, kin, pair_state_[k], dt);
-    } else {  // the state's force only: a slip would rewrite the spring with these velocities
-      ContactState trial = pair_state_[k];
-      res = evaluate_contact<decltype(model)::value>(c, laws, kin, trial, 0.0);
-    }
+    if (advance) active_[k] = 1;
+    batch.add({std::uint32_t(i), j, k}, d, touch);
     return true;
+  };
+  // Evaluates a thread's batch with the normal model `model` (std::integral_constant<NormalModel,
+  // N>: chosen once, outside the pair loops, by with_normal_model below) and hands each pair's
+  // force and torques to add(pair, force, torque_i, torque_j).
+  const BatchInputs inputs{v, w, r, pair_constants_, pair_state_};
+  auto evaluate = [&](auto model, ContactBatch& batch, auto&& add) {
+    batch.evaluate<decltype(model)::value>(laws, inputs, dt, advance);
+    batch.deliver(add);
+    batch.clear();
   };
 
   // Runs body(t, nthreads, force, torque) → contacts on nthreads threads: with one, straight into
@@ -357,22 +357,25 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
       accumulate(thread_count(pairs, parallel_pair_threshold), false, set->members,
                  [&](int t, int nthreads, Vec3* force, Vec3* torque) {
                    std::size_t contacts = 0;
-                   ContactResult res;
+                   ContactBatch batch;
+                   const auto add = [&](const ContactBatch::Pair& p, const Vec3& f, const Vec3& t_i, const Vec3& t_j) {
+                     if (set->member[p.i]) {
+                       force[p.i] += f;
+                       torque[p.i] += t_i;
+                     }
+                     if (set->member[p.j]) {
+                       force[p.j] -= f;
+                       torque[p.j] += t_j;
+                     }
+                   };
                    for (std::size_t q = first + pairs * t / nthreads, end = first + pairs * (t + 1) / nthreads; q < end;
                         ++q) {
                      const auto [i, k] = member_pairs_[q];
-                     const std::uint32_t j = neighbors[k];
-                     if (!pair_force(model, i, j, k, res)) continue;
+                     if (!find_contact(i, neighbors[k], k, batch)) continue;
                      ++contacts;
-                     if (set->member[i]) {
-                       force[i] += res.force;
-                       torque[i] += res.torque_i;
-                     }
-                     if (set->member[j]) {
-                       force[j] -= res.force;
-                       torque[j] += res.torque_j;
-                     }
+                     if (batch.full()) evaluate(model, batch, add);
                    }
+                   if (batch.size() > 0) evaluate(model, batch, add);
                    return contacts;
                  });
     });
@@ -382,17 +385,20 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     with_normal_model(laws.normal, [&](auto model) {
       accumulate(thread_count(n, parallel_threshold), true, {}, [&](int t, int nthreads, Vec3* force, Vec3* torque) {
         std::size_t contacts = 0;
-        ContactResult res;
+        ContactBatch batch;
+        const auto add = [&](const ContactBatch::Pair& p, const Vec3& f, const Vec3& t_i, const Vec3& t_j) {
+          force[p.i] += f;
+          force[p.j] -= f;
+          torque[p.i] += t_i;
+          torque[p.j] += t_j;
+        };
         for (std::size_t i = n * t / nthreads, end = n * (t + 1) / nthreads; i < end; ++i)
           for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-            const std::uint32_t j = neighbors[k];
-            if (!pair_force(model, i, j, k, res)) continue;
+            if (!find_contact(i, neighbors[k], k, batch)) continue;
             ++contacts;
-            force[i] += res.force;
-            force[j] -= res.force;
-            torque[i] += res.torque_i;
-            torque[j] += res.torque_j;
+            if (batch.full()) evaluate(model, batch, add);
           }
+        if (batch.size() > 0) evaluate(model, batch, add);
         return contacts;
       });
     });

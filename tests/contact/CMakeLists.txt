@@ -6,4 +6,5 @@ clog_add_test_suite(contact
     test_resistance.cpp
     test_history_stability.cpp
     test_multi_rate.cpp
+    test_contact_batch.cpp
   LIBS clog::contact clog::io)

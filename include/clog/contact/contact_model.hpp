@@ -60,6 +60,12 @@ struct ContactResult {
 inline bool in_contact(double overlap, bool was_in_contact, const ContactConstants& c) {
   return overlap >= 0.0 || (was_in_contact && overlap > -c.critical_overlap);
 }
+/// in_contact from the squared distance of the centres, `distance2`, of two bodies whose radii add
+/// up to `touch`, without its square root: δ >= 0 is d² <= touch², δ > −δ_C is d² < (touch + δ_C)².
+inline bool in_contact_at(double distance2, double touch, bool was_in_contact, const ContactConstants& c) {
+  const double reach = touch + c.critical_overlap;
+  return distance2 <= touch * touch || (was_in_contact && distance2 < reach * reach);
+}
 
 /// Evaluates the contact over a step dt with normal model N, updating its history (springs
 /// integrated over dt, kept in the tangent plane as the contact rotates, truncated at the

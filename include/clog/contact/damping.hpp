@@ -20,8 +20,10 @@ inline double damping_ratio_from_restitution(double e) {
 /// reduced mass, which is what the relative motion m* δ̈ = −F_ne − η δ̇ depends on, the factor 2
 /// must stay: with √(m* k_N) a Hertz impact with target e = 0.7 rebounds with e ≈ 0.78 (measured
 /// in tests/contact/test_impacts.cpp). The same form is right for a sphere on a wall (m* = m).
-inline double normal_damping_coefficient(double alpha, double reduced_mass, double k_normal) {
-  return alpha * std::sqrt(2.0 * reduced_mass * k_normal);
+template <class V>
+V normal_damping_coefficient(V alpha, V reduced_mass, V k_normal) {
+  using std::sqrt;  // V: double, or the contact kernel's lanes (found by argument-dependent lookup)
+  return alpha * sqrt(2.0 * reduced_mass * k_normal);
 }
 
 }  // namespace clog::contact

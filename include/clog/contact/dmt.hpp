@@ -40,7 +40,8 @@ inline double dmt_pull_off_force(double surface_energy, double radius) {
 }
 
 /// F_ne = (4/3) E a³ / R − F_C, N: Hertz's force less the constant DMT pull (DMT 1975).
-inline double dmt_normal_force(double a, double radius, double modulus, double pull_off) {
+template <class V>
+V dmt_normal_force(V a, V radius, V modulus, V pull_off) {
   return hertz_normal_force(a, radius, modulus) - pull_off;
 }
 

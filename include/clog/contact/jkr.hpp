@@ -53,10 +53,10 @@ inline double overlap_ratio(double a_hat) {
 ///
 /// With s = â^{1/2}, δ/δ_C = 6^{1/3}(2s⁴ − (4/3)s), i.e. f(s) = s⁴ − (2/3)s − c/2 = 0 with
 /// c = (δ/δ_C)/6^{1/3}. f is convex and increasing for s >= s_b = 6^{−1/3} (the break point), so
-/// Newton's iteration from a point right of the root decreases monotonically onto it; near the
-/// break point (a double root when δ = −δ_C) the last steps are made by bisection, which keeps
-/// the solve robust over the whole range. Converges to round-off in at most a few dozen steps
-/// (typically 4–6). Inputs below −1 are clamped to −1.
+/// Newton's iteration from a point right of the root decreases monotonically onto it:
+/// quadratically, or linearly (halving the error) next to the break point, where the root is double
+/// at δ = −δ_C. Converges to round-off in at most a few dozen steps (typically 4–6). Inputs below
+/// −1 are clamped to −1. (The solve is the contact kernel's, libclog/contact/contact_kernel.hpp.)
 double contact_radius_ratio(double overlap_ratio);
 
 /// The same root as s = â^{1/2}, starting Newton from `guess_root` (the contact's s of the
@@ -76,12 +76,16 @@ inline double hertz_contact_radius(double overlap, double radius) {
   return overlap > 0.0 ? std::sqrt(radius * overlap) : 0.0;
 }
 
-/// Hertz force F = (4/3) E a³ / R, N.
-inline double hertz_normal_force(double a, double radius, double modulus) {
+/// Hertz force F = (4/3) E a³ / R, N (V: double, or the contact kernel's lanes).
+template <class V>
+V hertz_normal_force(V a, V radius, V modulus) {
   return 4.0 / 3.0 * modulus * a * a * a / radius;
 }
 
 /// k_N = (4/3) E a, N/m: the stiffness that sets the normal damping (Marshall 2009 Eq. 15).
-inline double normal_stiffness(double a, double modulus) { return 4.0 / 3.0 * modulus * a; }
+template <class V>
+V normal_stiffness(V a, V modulus) {
+  return 4.0 / 3.0 * modulus * a;
+}
 
 }  // namespace clog::contact
