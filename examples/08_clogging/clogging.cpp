@@ -170,7 +170,6 @@ Parameters parse(int argc, char** argv, bool& help) {
   p.rp = radius_um * 1e-6;
   p.adaptive_collision_step = collision_step != "fixed";
   p.two_level_substeps = collision_step == "two-level";
-  std::sort(p.snapshots.begin(), p.snapshots.end());
   const bool surface_energy_given = cli.given("--surface-energy");
   if (p.adhesion != 0.0 && surface_energy_given)
     throw Error("options --adhesion-parameter and --surface-energy both set γ: give one of them");
@@ -323,7 +322,8 @@ int main(int argc, char** argv) try {
   analysis::PoreClogging measured(sim, {.constriction_x = axis[0], .clean_pressure_drop = dp0, .gas_viscosity = par.mu,
                                         .inlet_velocity = par.U0, .clog_window = par.clog_window_tilde * par.time_unit(),
                                         .deposit_speed = 0.01 * par.U0});
-  std::size_t next_snapshot = 0;  // the next entry of --snapshots to write
+  io::DepositSnapshots snapshots(
+      {.folder = par.output, .counts = par.snapshots, .quiet = par.quiet, .time_name = "t~", .time_unit = par.time_unit()});
   // The recorder writes the frames, the series row by row, a checkpoint every --checkpoint-every
   // minutes (with the measurements' state) and, on SIGINT/SIGTERM, a checkpoint and the command
   // that resumes the run: an interruption loses nothing.
@@ -341,8 +341,8 @@ int main(int argc, char** argv) try {
        .quiet = par.quiet, .time_name = "t~", .time_unit = par.time_unit()},
       sim, &gas,
       {.tag = "example 08",
-       .save = [&](BinaryWriter& out) { measured.save(out), out.write<std::uint64_t>(next_snapshot); },
-       .load = [&](BinaryReader& in) { measured.load(in), next_snapshot = in.read<std::uint64_t>(); }});
+       .save = [&](BinaryWriter& out) { measured.save(out), snapshots.save(out); },
+       .load = [&](BinaryReader& in) { measured.load(in), snapshots.load(in); }});
   if (!par.restart.empty()) {
     recorder.restart(par.restart);  // particles, gas and measurements as the run left them
     runner.coupling().resume_deposit();  // the gas fractions came with the checkpoint
@@ -384,13 +384,7 @@ int main(int argc, char** argv) try {
     gas_tally.add(report.gas);
     measured.observe(sim);
     const std::size_t deposited = measured.deposited();
-    for (; next_snapshot < par.snapshots.size() && deposited >= std::size_t(par.snapshots[next_snapshot]); ++next_snapshot) {
-      const std::string prefix = fmt::format("{}/snapshot_ndep_{}", par.output, par.snapshots[next_snapshot]);
-      io::write_deposit_snapshot(prefix, sim, gas);
-      if (!par.quiet)
-        fmt::print(stderr, "\n  snapshot at N_dep = {} (t~ = {:.2f}): {}_deposit.csv, {}.gas\n", deposited,
-                   sim.time() / par.time_unit(), prefix, prefix);
-    }
+    snapshots.observe(deposited, sim, gas);
     dp = gas.pressure_drop(0);
     if (!std::isfinite(dp) || !(dp > 0.0))
       throw Error(fmt::format("the gas state is not physical at t~ = {:.4f} (step {}): pressure drop {} Pa (gas solves "

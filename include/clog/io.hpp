@@ -8,6 +8,7 @@
 #include "clog/io/atomic_file.hpp"
 #include "clog/io/checkpoint.hpp"
 #include "clog/io/command_line.hpp"
+#include "clog/io/deposit_snapshots.hpp"
 #include "clog/io/pvd_collection.hpp"
 #include "clog/io/run_folder.hpp"
 #include "clog/io/run_recorder.hpp"

@@ -5,6 +5,7 @@ clog_add_module(io
     command_line.cpp
     csv_series.cpp
     csv_table.cpp
+    deposit_snapshots.cpp
     pvd_collection.cpp
     run_recorder.cpp
     run_folder.cpp
