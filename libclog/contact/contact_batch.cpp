@@ -27,20 +27,14 @@ void ContactBatch::evaluate(const ContactLaws& laws, const BatchInputs& in, doub
     for (auto& axis : displacement_) axis[lane] = axis[0];
     touch_[lane] = touch_[0];
   }
-  // One double of each lane's pair, read through `of(pair)`.
+  // One double, or one Vec3, of each lane's pair, read through `of(pair)`.
   const auto gather = [&](auto&& of) { return Lanes([&](auto lane) { return of(pairs_[lane]); }); };
+  const auto gather_vector = [&](auto&& of) {
+    return LaneVec<Lanes>{gather([&](const Pair& p) { return of(p)[0]; }), gather([&](const Pair& p) { return of(p)[1]; }),
+                          gather([&](const Pair& p) { return of(p)[2]; })};
+  };
   const auto constant = [&](double ContactConstants::*field) {
     return gather([&](const Pair& p) { return in.constants[p.k].*field; });
-  };
-  const auto history_vector = [&](Vec3 ContactState::*field) {
-    return LaneVec<Lanes>{gather([&](const Pair& p) { return (in.history[p.k].*field)[0]; }),
-                          gather([&](const Pair& p) { return (in.history[p.k].*field)[1]; }),
-                          gather([&](const Pair& p) { return (in.history[p.k].*field)[2]; })};
-  };
-  const auto particle_vector = [&](std::span<const Vec3> values, std::uint32_t Pair::*body) {
-    return LaneVec<Lanes>{gather([&](const Pair& p) { return values[p.*body][0]; }),
-                          gather([&](const Pair& p) { return values[p.*body][1]; }),
-                          gather([&](const Pair& p) { return values[p.*body][2]; })};
   };
   using C = ContactConstants;
   const LaneConstants<Lanes> c{constant(&C::radius),         constant(&C::mass),          constant(&C::modulus),
@@ -49,14 +43,16 @@ void ContactBatch::evaluate(const ContactLaws& laws, const BatchInputs& in, doub
                                constant(&C::friction),       constant(&C::rolling_limit)};
   const LaneVec<Lanes> d = load(displacement_);
   const Lanes distance = sqrt(squared_norm(d));
-  const LaneKinematics<Lanes> k{d / distance,
-                                load(touch_) - distance,
-                                particle_vector(in.velocity, &Pair::i) - particle_vector(in.velocity, &Pair::j),
-                                particle_vector(in.angular_velocity, &Pair::i),
-                                particle_vector(in.angular_velocity, &Pair::j),
-                                gather([&](const Pair& p) { return in.radius[p.i]; }),
-                                gather([&](const Pair& p) { return in.radius[p.j]; })};
-  LaneState<Lanes> state{history_vector(&ContactState::sliding), history_vector(&ContactState::rolling),
+  const LaneKinematics<Lanes> k{
+      d / distance,
+      load(touch_) - distance,
+      gather_vector([&](const Pair& p) { return in.velocity[p.i] - in.velocity[p.j]; }),
+      gather_vector([&](const Pair& p) -> const Vec3& { return in.angular_velocity[p.i]; }),
+      gather_vector([&](const Pair& p) -> const Vec3& { return in.angular_velocity[p.j]; }),
+      gather([&](const Pair& p) { return in.radius[p.i]; }),
+      gather([&](const Pair& p) { return in.radius[p.j]; })};
+  LaneState<Lanes> state{gather_vector([&](const Pair& p) -> const Vec3& { return in.history[p.k].sliding; }),
+                         gather_vector([&](const Pair& p) -> const Vec3& { return in.history[p.k].rolling; }),
                          gather([&](const Pair& p) { return in.history[p.k].twisting; }),
                          gather([&](const Pair& p) { return in.history[p.k].contact_radius_root; })};
 
