@@ -61,12 +61,16 @@ namespace {
 // The two time scales of one pair of bodies meeting at `speed`: the impact's (the Hertz duration
 // and, with adhesion, the time to cross the adhesive range) and, with adhesion, the
 // small-oscillation period of the contact at its zero-load point (infinite without adhesion).
+// The Hertz duration is taken only where it is below `relevant` × the oscillation period (else
+// left infinite): a caller that needs min(impact / S, oscillation / n) passes S / n and spares the
+// fifth root of a settled pair, whose oscillation sets its sub-step (a sixth of the contact
+// stage's time went to std::pow in the clogged pore).
 struct PairTimes {
   double impact, oscillation;
 };
-PairTimes pair_times(const ContactConstants& c, NormalModel model, double speed) {
-  // Hertz impact duration (Johnson 1985, Eq. 11.24, with F = (4/3) E* √R δ^{3/2}).
-  PairTimes t{2.868 * std::pow(c.mass * c.mass / (c.radius * c.modulus * c.modulus * speed), 0.2), infinite};
+PairTimes pair_times(const ContactConstants& c, NormalModel model, double speed, double relevant = infinite) {
+  PairTimes t{infinite, infinite};
+  double adhesive_range = infinite;  // the overlap range the impact must resolve at `speed`
   if (model == NormalModel::jkr && c.pull_off_force > 0.0) {
     // Stiffness of the JKR contact at equilibrium (â = 1): dF/dδ = 1.8 F_C / (6^{1/3} δ_C).
     const double k = 1.8 * c.pull_off_force / (cbrt6 * c.critical_overlap);
@@ -74,15 +78,21 @@ PairTimes pair_times(const ContactConstants& c, NormalModel model, double speed)
     // The neck's range δ_C must be resolved at the fastest speed: the force jumps by (8/9) F_C
     // at touch and by (5/9) F_C at break, and the step that straddles a jump errs by about
     // F·v·Δt in energy, against the work of separation ~0.46 F_C δ_C.
-    t.impact = std::min(t.impact, c.critical_overlap / speed);
+    adhesive_range = c.critical_overlap;
   } else if (model == NormalModel::dmt && c.pull_off_force > 0.0) {
     // DMT (dmt.hpp): zero load at δ_0, where Hertz's force equals F_C; stiffness there 2 E* √(R δ_0).
     const double delta_0 = dmt_equilibrium_overlap(c.pull_off_force, c.radius, c.modulus);
     t.oscillation = 2.0 * pi * std::sqrt(c.mass / dmt_contact_stiffness(delta_0, c.radius, c.modulus));
     // The force jumps by F_C at touch and at break; the adhesive well holds 0.6 F_C δ_0
     // (∫_0^{δ_0} (F_C − K δ^{3/2}) dδ), so δ_0 must be resolved at the fastest speed, as δ_C for JKR.
-    t.impact = std::min(t.impact, delta_0 / speed);
+    adhesive_range = delta_0;
   }
+  // Hertz impact duration (Johnson 1985, Eq. 11.24, with F = (4/3) E* √R δ^{3/2}):
+  // 2.868 b^{1/5} with b = m*² / (R E*² v), below the bound B when b < (B / 2.868)⁵.
+  const double b = c.mass * c.mass / (c.radius * c.modulus * c.modulus * speed);
+  const double bound = relevant * t.oscillation / 2.868;
+  if (!(bound < infinite) || b < bound * bound * bound * bound * bound) t.impact = 2.868 * std::pow(b, 0.2);
+  t.impact = std::min(t.impact, adhesive_range / speed);
   return t;
 }
 
@@ -130,7 +140,8 @@ void ContactEffect::limit_collision_steps(const StepContext& context, const Part
   // max_impact_speed.
   const double floor_speed = 1e-3 * params_.max_impact_speed;
   const auto pair_step = [&](const ContactConstants& c, double speed) {
-    const PairTimes t = pair_times(c, params_.laws.normal, std::max(speed, floor_speed));
+    const PairTimes t = pair_times(c, params_.laws.normal, std::max(speed, floor_speed),
+                                   params_.safety_factor / params_.oscillation_steps);
     return std::min(t.impact / params_.safety_factor, t.oscillation / params_.oscillation_steps);
   };
   for (const auto& [i, k] : member_pairs_) {
