@@ -3,7 +3,8 @@
 /// The pair loop's contacts evaluated Lanes::size() at a time (four with AVX2): the loop finds the
 /// touching pairs one by one and adds each to a ContactBatch; a full batch gathers its pairs'
 /// kinematics, constants and history into lanes, evaluates the contact kernel once for all of them
-/// (contact_kernel.hpp) and hands back each pair's force and torques. Private to the contact module.
+/// (contact_kernel.hpp) and hands back each pair's force and torques. Private to the contact
+/// module.
 
 #include <array>
 #include <cstdint>
@@ -24,7 +25,8 @@ struct BatchInputs {
   std::span<ContactState> history;              ///< per list slot: advanced by evaluate
 };
 
-/// Touching pairs of one thread waiting for their evaluation (no allocation: it lives on the stack).
+/// Touching pairs of one thread waiting for their evaluation (no allocation: it lives on the
+/// stack).
 class ContactBatch {
  public:
   static constexpr std::size_t width = Lanes::size();
@@ -51,7 +53,8 @@ class ContactBatch {
   template <NormalModel N>
   void evaluate(const ContactLaws& laws, const BatchInputs& in, double dt, bool advance);
 
-  /// Calls f(pair, force on i, torque on i, torque on j) for each evaluated pair, in the order added.
+  /// Calls f(pair, force on i, torque on i, torque on j) for each evaluated pair, in the order
+  /// added.
   template <class F>
   void deliver(F&& f) const {
     for (std::size_t lane = 0; lane < size_; ++lane) {

@@ -49,8 +49,8 @@ CLOG_LANES_INLINE V jkr_root(V ratio, V guess) {
 /// A ContactConstants per lane.
 template <class V>
 struct LaneConstants {
-  V radius, mass, modulus, shear_modulus, pull_off_force, a0, critical_overlap, alpha, damping_scale,
-      friction, rolling_limit;
+  V radius, mass, modulus, shear_modulus, pull_off_force, a0, critical_overlap, alpha,
+      damping_scale, friction, rolling_limit;
 };
 /// A ContactKinematics per lane.
 template <class V>
@@ -86,15 +86,17 @@ CLOG_LANES_INLINE LaneVec<V> rotate_into_plane(const LaneVec<V>& spring, const L
   const Mask<V> turned = along * along > 1e-12 * length2;
   if (!any(turned)) return in_plane;
   const V in_plane2 = squared_norm(in_plane);
-  const LaneVec<V> kept = choose(in_plane2 > 0.0, V(sqrt(length2 / in_plane2)) * in_plane, LaneVec<V>::zero());
+  const LaneVec<V> kept =
+      choose(in_plane2 > 0.0, V(sqrt(length2 / in_plane2)) * in_plane, LaneVec<V>::zero());
   return choose(turned, kept, in_plane);
 }
 
 /// The contact model over dt with normal model N (contact_model.hpp, evaluate_contact: the
 /// paper's Eqs. 6–8), for each lane; updates the lanes' history.
 template <NormalModel N, class V>
-CLOG_LANES_INLINE LaneResult<V> evaluate_lanes(const LaneConstants<V>& c, const ContactLaws& laws, const LaneKinematics<V>& k,
-                             LaneState<V>& state, double dt) {
+CLOG_LANES_INLINE LaneResult<V> evaluate_lanes(const LaneConstants<V>& c, const ContactLaws& laws,
+                                               const LaneKinematics<V>& k, LaneState<V>& state,
+                                               double dt) {
   using std::abs, std::copysign, std::max, std::sqrt;
   LaneResult<V> out;
   const LaneVec<V>& n = k.normal;
@@ -115,10 +117,12 @@ CLOG_LANES_INLINE LaneResult<V> evaluate_lanes(const LaneConstants<V>& c, const 
   }
   if (!all(neck)) {  // Hertz (Johnson 1985, Ch. 4) or DMT (dmt.hpp): Hertz's a and k_N
     const V a_hertz = sqrt(c.radius * max(k.overlap, V(0.0)));  // hertz_contact_radius
-    const V F_hertz = N == NormalModel::dmt ? V(dmt_normal_force(a_hertz, c.radius, c.modulus, c.pull_off_force))
-                                            : V(hertz_normal_force(a_hertz, c.radius, c.modulus));
+    const V F_hertz = N == NormalModel::dmt
+                          ? V(dmt_normal_force(a_hertz, c.radius, c.modulus, c.pull_off_force))
+                          : V(hertz_normal_force(a_hertz, c.radius, c.modulus));
     const V eta_hertz =
-        choose(c.alpha > 0.0, V(normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(a_hertz, c.modulus))),
+        choose(c.alpha > 0.0,
+               V(normal_damping_coefficient(c.alpha, c.mass, normal_stiffness(a_hertz, c.modulus))),
                V(0.0));
     a = choose(neck, a, a_hertz);
     F_ne = choose(neck, F_ne, F_hertz);
@@ -143,7 +147,8 @@ CLOG_LANES_INLINE LaneResult<V> evaluate_lanes(const LaneConstants<V>& c, const 
   // --- sliding (Eq. 7, first line) ---
   if (laws.tangential == TangentialModel::mindlin) {
     // Velocity of i's surface relative to j's at the contact point, tangential part.
-    const LaneVec<V> v_c = k.relative_velocity - cross(k.lever_i * k.omega_i + k.lever_j * k.omega_j, n);
+    const LaneVec<V> v_c =
+        k.relative_velocity - cross(k.lever_i * k.omega_i + k.lever_j * k.omega_j, n);
     const LaneVec<V> v_s = v_c - dot(v_c, n) * n;
     state.sliding = rotate_into_plane(state.sliding, n) + v_s * V(dt);  // rotate, then increment
     LaneVec<V> F_S = -(k_T * state.sliding) - eta_T * v_s;              // trial force
@@ -151,7 +156,8 @@ CLOG_LANES_INLINE LaneResult<V> evaluate_lanes(const LaneConstants<V>& c, const 
     const Mask<V> slip = magnitude2 > F_S_crit * F_S_crit;
     if (any(slip)) {  // slip: force at the limit, spring rewritten to match
       const LaneVec<V> F_limit = V(F_S_crit / sqrt(magnitude2)) * F_S;
-      const LaneVec<V> spring = choose(k_T > 0.0, -(F_limit + eta_T * v_s) / k_T, LaneVec<V>::zero());
+      const LaneVec<V> spring =
+          choose(k_T > 0.0, -(F_limit + eta_T * v_s) / k_T, LaneVec<V>::zero());
       F_S = choose(slip, F_limit, F_S);
       state.sliding = choose(slip, spring, state.sliding);
     }
@@ -171,7 +177,8 @@ CLOG_LANES_INLINE LaneResult<V> evaluate_lanes(const LaneConstants<V>& c, const 
     const Mask<V> slip = abs(M_T) > M_T_crit;
     if (any(slip)) {
       const V M_limit = copysign(M_T_crit, M_T);
-      state.twisting = choose(slip, choose(k_Q > 0.0, V(-(M_limit + eta_Q * Omega_T) / k_Q), V(0.0)), state.twisting);
+      state.twisting = choose(
+          slip, choose(k_Q > 0.0, V(-(M_limit + eta_Q * Omega_T) / k_Q), V(0.0)), state.twisting);
       M_T = choose(slip, M_limit, M_T);
     }
     out.torque_i += M_T * n;
@@ -187,11 +194,13 @@ CLOG_LANES_INLINE LaneResult<V> evaluate_lanes(const LaneConstants<V>& c, const 
     const V length2 = squared_norm(rolling);
     const Mask<V> limited = length2 > c.rolling_limit * c.rolling_limit;
     // rolls irreversibly where limited: the spring at its limit
-    const LaneVec<V> capped = any(limited) ? choose(limited, V(c.rolling_limit / sqrt(length2)) * rolling, rolling)
-                                           : rolling;
+    const LaneVec<V> capped =
+        any(limited) ? choose(limited, V(c.rolling_limit / sqrt(length2)) * rolling, rolling)
+                     : rolling;
     state.rolling = choose(neck, capped, state.rolling);
-    const LaneVec<V> M_R = choose(neck, V(4.0 * c.pull_off_force * a_hat * root) * cross(n, state.rolling),
-                                  LaneVec<V>::zero());
+    const LaneVec<V> M_R =
+        choose(neck, V(4.0 * c.pull_off_force * a_hat * root) * cross(n, state.rolling),
+               LaneVec<V>::zero());
     out.torque_i += M_R;
     out.torque_j -= M_R;
   }

@@ -25,8 +25,12 @@ using Lanes = stdx::native_simd<double>;
 template <class V>
 using Mask = decltype(V{} < V{});
 
-CLOG_LANES_INLINE bool any(bool m) { return m; }
-CLOG_LANES_INLINE bool all(bool m) { return m; }
+CLOG_LANES_INLINE bool any(bool m) {
+  return m;
+}
+CLOG_LANES_INLINE bool all(bool m) {
+  return m;
+}
 template <class T, class Abi>
 CLOG_LANES_INLINE bool any(const stdx::simd_mask<T, Abi>& m) {
   return stdx::any_of(m);
@@ -37,9 +41,12 @@ CLOG_LANES_INLINE bool all(const stdx::simd_mask<T, Abi>& m) {
 }
 
 /// m ? a : b, lane by lane.
-CLOG_LANES_INLINE double choose(bool m, double a, double b) { return m ? a : b; }
+CLOG_LANES_INLINE double choose(bool m, double a, double b) {
+  return m ? a : b;
+}
 template <class T, class Abi>
-CLOG_LANES_INLINE stdx::simd<T, Abi> choose(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, Abi>& a, stdx::simd<T, Abi> b) {
+CLOG_LANES_INLINE stdx::simd<T, Abi> choose(const stdx::simd_mask<T, Abi>& m,
+                                            const stdx::simd<T, Abi>& a, stdx::simd<T, Abi> b) {
   stdx::where(m, b) = a;
   return b;
 }
@@ -48,12 +55,20 @@ CLOG_LANES_INLINE stdx::simd<T, Abi> choose(const stdx::simd_mask<T, Abi>& m, co
 template <class V>
 struct LaneVec {
   V x, y, z;
-  CLOG_LANES_INLINE friend LaneVec operator+(const LaneVec& a, const LaneVec& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-  CLOG_LANES_INLINE friend LaneVec operator-(const LaneVec& a, const LaneVec& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+  CLOG_LANES_INLINE friend LaneVec operator+(const LaneVec& a, const LaneVec& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+  }
+  CLOG_LANES_INLINE friend LaneVec operator-(const LaneVec& a, const LaneVec& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+  }
   CLOG_LANES_INLINE friend LaneVec operator-(const LaneVec& a) { return {-a.x, -a.y, -a.z}; }
-  CLOG_LANES_INLINE friend LaneVec operator*(const V& s, const LaneVec& a) { return {s * a.x, s * a.y, s * a.z}; }
+  CLOG_LANES_INLINE friend LaneVec operator*(const V& s, const LaneVec& a) {
+    return {s * a.x, s * a.y, s * a.z};
+  }
   CLOG_LANES_INLINE friend LaneVec operator*(const LaneVec& a, const V& s) { return s * a; }
-  CLOG_LANES_INLINE friend LaneVec operator/(const LaneVec& a, const V& s) { return {a.x / s, a.y / s, a.z / s}; }
+  CLOG_LANES_INLINE friend LaneVec operator/(const LaneVec& a, const V& s) {
+    return {a.x / s, a.y / s, a.z / s};
+  }
   CLOG_LANES_INLINE LaneVec& operator+=(const LaneVec& b) { return *this = *this + b; }
   CLOG_LANES_INLINE LaneVec& operator-=(const LaneVec& b) { return *this = *this - b; }
   CLOG_LANES_INLINE static LaneVec zero() { return {V(0.0), V(0.0), V(0.0)}; }

@@ -29,12 +29,15 @@ TEST_CASE("deposit snapshots are written once at each count and continue across 
   Simulation sim(d, {.time_step = 1e-6});
   fluid::GasSolver gas(d, {}, fluid::FlowBoundaries::inlet_outlet_x(0.1), {}, {.spacing = 10e-6});
   for (int k = 0; k < 6; ++k)
-    sim.add_particle({.position = Vec3(10e-6 * (k + 1), 15e-6, 20e-6), .radius = 1e-6, .density = 2500});
+    sim.add_particle(
+        {.position = Vec3(10e-6 * (k + 1), 15e-6, 20e-6), .radius = 1e-6, .density = 2500});
   const auto deposit = [&](std::size_t count) {  // the first `count` particles are deposited
     for (std::size_t i = 0; i < sim.particles().size(); ++i)
       sim.particles().flags()[i] = i < count ? flag_deposited : 0;
   };
-  const auto snapshot = [&](int n) { return dir / ("snapshot_ndep_" + std::to_string(n) + "_deposit.csv"); };
+  const auto snapshot = [&](int n) {
+    return dir / ("snapshot_ndep_" + std::to_string(n) + "_deposit.csv");
+  };
 
   io::DepositSnapshots snapshots({.folder = dir.string(), .counts = {4, 0, 2}, .quiet = true});
   snapshots.observe(0, sim, gas);

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Snapshots of a run's deposit at given deposit counts (the frozen structures on which the capture
-/// and Voronoi measurements of the paper's Figs. 6, 8 and 9 run): a schedule that survives restarts.
+/// and Voronoi measurements of the paper's Figs. 6, 8 and 9 run): a schedule that survives
+/// restarts.
 
 #include <string>
 #include <vector>
@@ -14,9 +15,9 @@ namespace clog::io {
 
 /// Where and when DepositSnapshots writes.
 struct DepositSnapshotSettings {
-  std::string folder;       ///< the snapshots are `<folder>/snapshot_ndep_<N>_deposit.csv` and `.gas`
-  std::vector<int> counts;  ///< the deposit counts N (>= 0, any order; 0: the clean pore)
-  bool quiet = false;       ///< no line on stderr per snapshot
+  std::string folder;  ///< the snapshots are `<folder>/snapshot_ndep_<N>_deposit.csv` and `.gas`
+  std::vector<int> counts;      ///< the deposit counts N (>= 0, any order; 0: the clean pore)
+  bool quiet = false;           ///< no line on stderr per snapshot
   std::string time_name = "t";  ///< how the line names the time (as RunSettings::time_name)
   double time_unit = 1.0;       ///< s per unit of that time
 };
