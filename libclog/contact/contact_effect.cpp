@@ -63,7 +63,7 @@ namespace {
 // small-oscillation period of the contact at its zero-load point (infinite without adhesion).
 // The Hertz duration is taken only where it is below `relevant` × the oscillation period (else
 // left infinite): a caller that needs min(impact / S, oscillation / n) passes S / n and spares the
-// fifth root of a settled pair, whose oscillation sets its sub-step (a sixth of the contact
+// fifth root of a settled pair, whose oscillation sets its sub-step (~6 % of the contact
 // stage's time went to std::pow in the clogged pore).
 struct PairTimes {
   double impact, oscillation;

@@ -16,7 +16,7 @@
 namespace clog::contact {
 
 /// s_b = 6^{−1/3}: where f(s) = s⁴ − (2/3)s − c/2 has f' = 0 (the break point, jkr.hpp).
-inline constexpr double jkr_root_break = 0.5503212081491045;
+inline constexpr double jkr_root_break = 1.0 / cbrt6;
 
 /// s = â^{1/2} on the stable JKR branch for δ/δ_C = `ratio` (jkr.hpp, contact_radius_root), lane by
 /// lane. A lane whose `guess` exceeds 1.05 s_b starts there (a guess left of the root first

@@ -3,7 +3,10 @@
 // evaluate_contact gives it alone: isolated pairs in every state the kernel distinguishes (new and
 // old contacts, compressed and tensile necks, sticking and slipping sliders, twist and rolling at
 // and below their limits, springs off the tangent plane of a turned normal), in a number that
-// leaves a partly filled last batch.
+// leaves a partly filled last batch. The reference is the one-lane kernel (evaluate_contact), whose
+// physics the other suites check against closed forms (test_jkr: JKR force and pull-off;
+// test_resistance: the sliders' limits; test_impacts: restitution); this test checks what the
+// lanes add, that a lane's masks and selects give it exactly its own branch.
 #include <array>
 #include <cmath>
 #include <vector>
