@@ -285,13 +285,17 @@ Simulation::SubstepPlan Simulation::plan_substeps(double dt) {
 
 void Simulation::substep_one_level(double dt, int substeps, const CollisionSet& set) {
   const double dc = dt / substeps;
+  // Velocity Verlet with the closing half-kick of each sub-step and the opening one of the next
+  // fused into one kick (leapfrog): the forces see the same half-step velocities, one pass fewer.
   for (int s = 0; s < substeps; ++s) {
     {
       ScopedTimer timer(timers_, timer_integrate_);
-      kick_colliding(0.5 * dc);
+      kick_colliding(s == 0 ? 0.5 * dc : dc);
       for (std::uint32_t i : members_) drift_one(particles_, domain_, i, dc);
     }
     compute_fast_forces(set, time_ + (s + 1) * dc, step_ + 1, dc);
+  }
+  {
     ScopedTimer timer(timers_, timer_integrate_);
     kick_colliding(0.5 * dc);
   }
@@ -323,13 +327,15 @@ void Simulation::substep_two_levels(double dt, const SubstepPlan& plan) {
       ScopedTimer timer(timers_, timer_integrate_);
       kick_members(0.5 * H, coarse_force_, coarse_torque_, true);  // the coarse pairs and the held slow forces
     }
-    for (int f = 0; f < n; ++f) {
+    for (int f = 0; f < n; ++f) {  // the fine half-kicks fused as in substep_one_level
       {
         ScopedTimer timer(timers_, timer_integrate_);
-        kick_members(0.5 * h, Ff, Mf, false);
+        kick_members(f == 0 ? 0.5 * h : h, Ff, Mf, false);
         for (std::uint32_t i : members_) drift_one(particles_, domain_, i, h);
       }
       compute_fast_forces(fine, time_ + (c * n + f + 1) * h, step_ + 1, h);
+    }
+    {
       ScopedTimer timer(timers_, timer_integrate_);
       kick_members(0.5 * h, Ff, Mf, false);
     }
