@@ -128,7 +128,6 @@ void ContactEffect::limit_collision_steps(const StepContext& context, const Part
   const auto w = particles.angular_velocity();
   const auto r = particles.radius();
   const auto m = particles.mass();
-  const auto neighbors = list.neighbors();
   const Material& mat = params_.particles;
   // Every pair that touches or may touch within the particle step limits the sub-step of its
   // members: its impact time (the Hertz duration, the time to cross the neck's range δ_C) over
@@ -144,8 +143,7 @@ void ContactEffect::limit_collision_steps(const StepContext& context, const Part
                                    params_.safety_factor / params_.oscillation_steps);
     return std::min(t.impact / params_.safety_factor, t.oscillation / params_.oscillation_steps);
   };
-  for (const auto& [i, k] : member_pairs_) {
-    const std::uint32_t j = neighbors[k];
+  for (const auto& [i, j, k] : member_pairs_) {
     const Vec3 d = context.domain.displacement(x[i], x[j]);
     const double distance = d.norm(), gap = distance - r[i] - r[j];
     const Vec3 dv = v[i] - v[j];
@@ -163,13 +161,11 @@ void ContactEffect::limit_collision_steps(const StepContext& context, const Part
   // An impact's force reaches the particles in contact with the struck one within the impact:
   // each member takes the shortest need of the members it touches (one contact further), so
   // that under two-level sub-steps (multi_rate.hpp) the pairs around an impact are fine ones.
-  for (const auto& [i, k] : member_pairs_) {
-    const std::uint32_t j = neighbors[k];
+  for (const auto& [i, j, k] : member_pairs_) {
     if (!active_[k] || !set->member[i] || !set->member[j]) continue;
     spread_[k] = std::min(need[i], need[j]);
   }
-  for (const auto& [i, k] : member_pairs_) {
-    const std::uint32_t j = neighbors[k];
+  for (const auto& [i, j, k] : member_pairs_) {
     if (!active_[k] || !set->member[i] || !set->member[j]) continue;
     need[i] = std::min(need[i], spread_[k]);
     need[j] = std::min(need[j], spread_[k]);
@@ -198,13 +194,13 @@ void ContactEffect::refresh_member_pairs(const CollisionSet& set, const Neighbor
   member_pairs_.clear();
   for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-      if (set.member[i] || set.member[neighbors[k]]) member_pairs_.push_back({std::uint32_t(i), k});
+      if (set.member[i] || set.member[neighbors[k]]) member_pairs_.push_back({std::uint32_t(i), neighbors[k], k});
   // Two-level sub-steps: the pairs with a fine member first, then the others.
   fine_pairs_ = member_pairs_.size();
   if (!set.fine.empty())
     fine_pairs_ = std::size_t(std::stable_partition(member_pairs_.begin(), member_pairs_.end(),
                                                     [&](const MemberPair& p) {
-                                                      return set.fine[p.i] || set.fine[neighbors[p.k]];
+                                                      return set.fine[p.i] || set.fine[p.j];
                                                     }) -
                               member_pairs_.begin());
   member_version_ = set.version;
@@ -381,8 +377,8 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
                    };
                    for (std::size_t q = first + pairs * t / nthreads, end = first + pairs * (t + 1) / nthreads; q < end;
                         ++q) {
-                     const auto [i, k] = member_pairs_[q];
-                     if (!find_contact(i, neighbors[k], k, batch)) continue;
+                     const auto [i, j, k] = member_pairs_[q];
+                     if (!find_contact(i, j, k, batch)) continue;
                      ++contacts;
                      if (batch.full()) evaluate(model, batch, add);
                    }

@@ -112,12 +112,16 @@ void Simulation::classify() {
     if (contact_pad_ == 0.0 && n > 0)
       contact_pad_ = 0.02 * *std::min_element(r.begin(), r.end());
   }
-  // Moving: not at rest and faster than rest_speed (a neighbour it can strike).
-  auto moving = [&](std::size_t i) {
-    return !(flags[i] & flag_at_rest) &&
-           (!mr.resting || v[i].squaredNorm() >= mr.rest_speed * mr.rest_speed ||
-            w[i].squaredNorm() * r[i] * r[i] >= mr.rest_speed * mr.rest_speed);
-  };
+  // Per particle, once: its speed and whether it is moving (not at rest and faster than
+  // rest_speed: a neighbour it can strike).
+  speed_.resize(n);
+  moving_.resize(n);
+  const double vr2 = mr.rest_speed * mr.rest_speed;
+  for (std::size_t i = 0; i < n; ++i) {
+    speed_[i] = v[i].norm();
+    moving_[i] = !(flags[i] & flag_at_rest) &&
+                 (!mr.resting || speed_[i] * speed_[i] >= vr2 || w[i].squaredNorm() * r[i] * r[i] >= vr2);
+  }
   near_.assign(n, 0);
   struck_.assign(n, 0);
   double largest_reach = 0.0;
@@ -125,19 +129,20 @@ void Simulation::classify() {
     const auto offsets = neighbors_->offsets();
     const auto neighbors = neighbors_->neighbors();
     for (std::size_t i = 0; i < n; ++i) {
-      const double speed_i = v[i].norm();
       const bool free_i = !(flags[i] & (flag_at_rest | flag_collision_step));
       for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
         const std::uint32_t j = neighbors[k];
-        const double reach = mr.approach_factor * (speed_i + v[j].norm()) * dt + contact_pad_;
+        const double reach = mr.approach_factor * (speed_[i] + speed_[j]) * dt + contact_pad_;
         largest_reach = std::max(largest_reach, reach);
-        const double gap = domain_.displacement(x[i], x[j]).norm() - r[i] - r[j];
-        if (gap >= reach) continue;
+        // gap = |d| − r_i − r_j < reach, compared squared (no root per pair)
+        const double touch = r[i] + r[j], limit = touch + reach;
+        const double distance2 = domain_.displacement(x[i], x[j]).squaredNorm();
+        if (distance2 >= limit * limit) continue;
         const bool free_j = !(flags[j] & (flag_at_rest | flag_collision_step));
-        if (gap < 0.0 && (free_i || free_j) && step_ > 0) ++stats_.missed_contacts;
+        if (distance2 < touch * touch && (free_i || free_j) && step_ > 0) ++stats_.missed_contacts;
         near_[i] = near_[j] = 1;
-        if (moving(i)) struck_[j] = 1;
-        if (moving(j)) struck_[i] = 1;
+        if (moving_[i]) struck_[j] = 1;
+        if (moving_[j]) struck_[i] = 1;
       }
     }
   }

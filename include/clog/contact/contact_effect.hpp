@@ -103,7 +103,7 @@ class ContactEffect final : public Effect {
   std::vector<std::size_t> thread_contacts_;
   // Multi-rate sub-steps: the list slots (i, k) with a sub-stepped member, and what they were built for.
   struct MemberPair {
-    std::uint32_t i, k;
+    std::uint32_t i, j, k;  // j = the list's neighbors[k], kept here: one dependent load fewer per visit
   };
   std::vector<MemberPair> member_pairs_;
   std::size_t fine_pairs_ = 0;  // two-level sub-steps: member_pairs_[0, fine_pairs_) have a fine member
