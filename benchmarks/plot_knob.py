@@ -32,10 +32,12 @@ def log_figures(path):
     gas_s, gas_calls = stage(text, "gas step (Eqs. 1-2)")
     contact_s, _ = stage(text, "contact (JKR)")
     coulomb = re.search(r"^coulomb \(.*?\)\s+(\d+)\s+(\S+)", text, re.M)
+    drag = re.search(r"^drag \(.*?\)\s+(\d+)\s+(\S+)", text, re.M)
     substeps = re.search(r"multi-rate stepping: (\S+) sub-steps \((\S+) per particle step", text)
     particle = re.search(r"(\S+) colliding particle sub-steps", text)
     return {"wall_s": float(total.group(1)), "gas_step_s": gas_s / max(gas_calls, 1), "contact_s": contact_s,
             "coulomb_s": float(coulomb.group(2)) if coulomb else 0.0,
+            "drag_s": float(drag.group(2)) if drag else 0.0,
             "gas_iterations": float(its.group(1)) + float(its.group(2)),
             "substeps_per_step": float(substeps.group(2)) if substeps else 0.0,
             "particle_substeps": float(particle.group(1)) if particle else 0.0}
@@ -58,6 +60,7 @@ def main():
         cost = log_figures(os.path.join(a.runs, f"{a.option}_{value}.log"))
         rows.append({a.option: value, "wall_s": f"{cost['wall_s']:.4g}", "gas_step_s": f"{cost['gas_step_s']:.4g}",
                      "contact_s": f"{cost['contact_s']:.4g}", "coulomb_s": f"{cost['coulomb_s']:.4g}",
+                     "drag_s": f"{cost['drag_s']:.4g}",
                      "gas_iterations_per_step": f"{cost['gas_iterations']:.1f}",
                      "substeps_per_particle_step": f"{cost['substeps_per_step']:.3g}",
                      "particle_substeps": f"{cost['particle_substeps']:.3g}",
@@ -84,6 +87,7 @@ def main():
     ax[1].plot(x, [float(r["gas_step_s"]) * r["fluid_steps"] for r in rows], "^:", label="gas steps")
     if any(float(r["coulomb_s"]) > 0 for r in rows):
         ax[1].plot(x, [float(r["coulomb_s"]) for r in rows], "v-.", label="Coulomb")
+    ax[1].plot(x, [float(r["drag_s"]) for r in rows], "d-", label="drag")
     ax[1].set_ylabel("wall time, s (one thread)")
     ax[1].set_title("cost of the continuation", fontsize=10)
     for axis, log_y in ((ax[0], True), (ax[1], False)):

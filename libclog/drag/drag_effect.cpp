@@ -24,6 +24,7 @@ DragEffect::DragEffect(const GasProperties& gas, std::shared_ptr<const GasSample
   require_non_negative("DragEffect", "density", gas.density);
   if (!sampler_) throw Error("DragEffect: sampler is null (valid: a GasSampler)");
   if (!closure_) throw Error("DragEffect: closure is null (valid: a DragClosure)");
+  require_non_negative("DragEffect", "resample_distance", options.resample_distance);
 }
 
 FieldSet DragEffect::required_fields() const {
@@ -42,16 +43,46 @@ std::optional<double> DragEffect::stable_time_step(const ParticleStore& p) const
   return 2.0 * tau;
 }
 
+void DragEffect::sample_gas(const ParticleStore& p) {
+  const std::size_t n = p.size();
+  const auto x = p.position();
+  const auto id = p.id();
+  const std::optional<std::uint64_t> revision = sampler_->revision();
+  // Kept by index and checked by id: particles injected since (appended) or moved in the store
+  // (removals, sorting) are sampled anew.
+  const std::size_t kept = revision && sampled_revision_ == revision ? std::min(n, samples_.size()) : 0;
+  samples_.resize(n);
+  sampled_at_.resize(n);
+  sampled_id_.resize(n);
+  stale_.clear();
+  const double d2 = options_.resample_distance * options_.resample_distance;
+  for (std::size_t i = 0; i < n; ++i)
+    if (i >= kept || sampled_id_[i] != id[i] ||
+        (d2 == 0.0 ? x[i] != sampled_at_[i] : (x[i] - sampled_at_[i]).squaredNorm() > d2))
+      stale_.push_back(static_cast<std::uint32_t>(i));
+  const std::size_t m = stale_.size();
+  stale_at_.resize(m);
+  stale_samples_.resize(m);
+  for (std::size_t s = 0; s < m; ++s) stale_at_[s] = x[stale_[s]];
+  // The sampler is safe to call concurrently (GasSampler): each thread samples its own range.
+  parallel_region(thread_count(m, min_parallel), [&](int t, int threads) {
+    const std::size_t begin = m * std::size_t(t) / std::size_t(threads), end = m * std::size_t(t + 1) / std::size_t(threads);
+    sampler_->sample(std::span<const Vec3>(stale_at_).subspan(begin, end - begin),
+                     std::span<GasSample>(stale_samples_).subspan(begin, end - begin));
+  });
+  for (std::size_t s = 0; s < m; ++s) {
+    samples_[stale_[s]] = stale_samples_[s];
+    sampled_at_[stale_[s]] = stale_at_[s];
+    sampled_id_[stale_[s]] = id[stale_[s]];
+  }
+  sampled_revision_ = revision;
+}
+
 void DragEffect::add_forces(const StepContext&, const ParticleStore& p, ForceSink sink) {
   const std::size_t n = p.size();
-  samples_.resize(n);
   friction_.resize(n);
   forces_.resize(n);
-  // The sampler is safe to call concurrently (GasSampler): each thread samples its own range.
-  parallel_region(thread_count(n, min_parallel), [&](int t, int threads) {
-    const std::size_t begin = n * std::size_t(t) / std::size_t(threads), end = n * std::size_t(t + 1) / std::size_t(threads);
-    sampler_->sample(p.position().subspan(begin, end - begin), std::span<GasSample>(samples_).subspan(begin, end - begin));
-  });
+  sample_gas(p);
 
   const auto v = p.velocity();
   const auto r = p.radius();

@@ -121,6 +121,8 @@ TEST_CASE("bad drag input is refused naming parameter, value and range") {
                     Catch::Contains("viscosity = -1e-05") && Catch::Contains("0 < viscosity"));
   CHECK_THROWS_WITH(DragEffect(air, nullptr, std::make_unique<StokesDrag>()),
                     Catch::Contains("sampler"));
+  CHECK_THROWS_WITH(DragEffect(air, gas, std::make_unique<StokesDrag>(), {.resample_distance = -1e-9}),
+                    Catch::Contains("resample_distance = -1e-09") && Catch::Contains("0 <= resample_distance"));
   CHECK_THROWS_WITH(UniformGas(Vec3::Zero(), 1.2),
                     Catch::Contains("gas_fraction = 1.2") && Catch::Contains("0 < gas_fraction <= 1"));
 
@@ -137,4 +139,88 @@ TEST_CASE("bad drag input is refused naming parameter, value and range") {
   const StepContext ctx{domain, nullptr, {}, 0.0, 1e-6, 0};
   CHECK_THROWS_WITH(drag.add_forces(ctx, p, {force, {}}),
                     Catch::Contains("particle id 0") && Catch::Contains("gas_fraction = -0.5"));
+}
+
+namespace {
+
+// A linear shear flow v_f = (G y, 0, 0) that counts its samples; its revision is set by the test.
+class CountingShear final : public GasSampler {
+ public:
+  explicit CountingShear(double shear) : shear_(shear) {}
+  GasSample sample_at(const Vec3& x) const override {
+    ++samples;
+    return {Vec3(shear_ * x[1], 0.0, 0.0), Vec3(0.0, 0.0, -shear_), 1.0};
+  }
+  std::optional<std::uint64_t> revision() const override { return revision_; }
+  mutable std::size_t samples = 0;
+  std::optional<std::uint64_t> revision_ = 1;
+
+ private:
+  double shear_;
+};
+
+}  // namespace
+
+TEST_CASE("drag samples are reused only while the gas and the particle stay put") {
+  const double G = 1e4;  // 1/s: v_f = 0.01 m/s one micrometre off the axis
+  auto gas = std::make_shared<CountingShear>(G);
+  const Domain domain(Vec3::Zero(), Vec3(1, 1, 1), {true, true, true});
+  const StepContext ctx{domain, nullptr, {}, 0.0, 1e-6, 0};
+  ParticleStore p;
+  for (int i = 0; i < 4; ++i) p.add({.position = Vec3(0.1, 0.1 + 1e-5 * i, 0.1), .radius = rp, .density = rho_p});
+  std::vector<Vec3> force(4), torque(4);
+  auto evaluate = [&](DragEffect& drag) {
+    force.assign(p.size(), Vec3::Zero());
+    torque.assign(p.size(), Vec3::Zero());
+    drag.add_forces(ctx, p, {force, torque});
+  };
+  // Stokes drag in the shear at the particle's own position: F_x = 3π μ d (G y − v_x).
+  auto stokes_x = [&](std::size_t i) { return 3.0 * units::pi * air.viscosity * 2 * rp * G * p.position()[i][1]; };
+
+  SECTION("resample distance 0: a particle that has not moved keeps its sample, exactly") {
+    DragEffect drag(air, gas, std::make_unique<StokesDrag>());
+    evaluate(drag);
+    CHECK(gas->samples == 4);
+    p.position()[2][1] += 1e-12;  // one particle moves, by anything
+    evaluate(drag);
+    CHECK(gas->samples == 5);
+    for (std::size_t i = 0; i < 4; ++i) CHECK(force[i][0] == Approx(stokes_x(i)).epsilon(1e-12));
+    gas->revision_ = 2;  // the gas changed: every sample is taken anew
+    evaluate(drag);
+    CHECK(gas->samples == 9);
+    gas->revision_ = std::nullopt;  // a sampler without a revision: never reused
+    evaluate(drag);
+    evaluate(drag);
+    CHECK(gas->samples == 17);
+  }
+
+  SECTION("a resample distance d keeps a sample within d, off by at most |grad v_f| d") {
+    const double d = 1e-3 * rp;
+    DragEffect drag(air, gas, std::make_unique<StokesDrag>(), {.resample_distance = d});
+    evaluate(drag);
+    p.position()[0][1] += 0.9 * d;  // kept: the force is that of the old point
+    p.position()[1][1] += 1.1 * d;  // sampled anew
+    evaluate(drag);
+    CHECK(gas->samples == 5);
+    const double per_metre = 3.0 * units::pi * air.viscosity * 2 * rp * G;  // |∂F_x/∂y|
+    CHECK(std::abs(force[0][0] - stokes_x(0)) == Approx(0.9 * d * per_metre).epsilon(1e-6));
+    CHECK(std::abs(force[0][0] - stokes_x(0)) <= d * per_metre);
+    CHECK(force[1][0] == Approx(stokes_x(1)).epsilon(1e-12));
+    // The torque from the kept vorticity too (uniform here): −π μ d³ (0 − ω_f/2).
+    CHECK(torque[0][2] == Approx(-units::pi * air.viscosity * std::pow(2 * rp, 3) * G / 2).epsilon(1e-12));
+  }
+
+  SECTION("an injected particle, or one moved in the store, is sampled anew") {
+    DragEffect drag(air, gas, std::make_unique<StokesDrag>(), {.resample_distance = 1e-3 * rp});
+    evaluate(drag);
+    p.add({.position = Vec3(0.1, 0.2, 0.1), .radius = rp, .density = rho_p});  // appended
+    evaluate(drag);
+    CHECK(gas->samples == 5);
+    CHECK(force[4][0] == Approx(stokes_x(4)).epsilon(1e-12));
+    const std::vector<std::uint32_t> reversed{4, 3, 2, 1, 0};
+    p.permute(reversed);  // every index but the middle one now holds another particle
+    evaluate(drag);
+    CHECK(gas->samples == 9);
+    for (std::size_t i = 0; i < 5; ++i) CHECK(force[i][0] == Approx(stokes_x(i)).epsilon(1e-12));
+  }
 }

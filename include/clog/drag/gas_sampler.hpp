@@ -5,6 +5,8 @@
 /// clog::coupling implements it by interpolating the fluid grid; UniformGas serves tests,
 /// examples and analytic scenes.
 
+#include <cstdint>
+#include <optional>
 #include <span>
 
 #include "clog/core/vec3.hpp"
@@ -30,6 +32,10 @@ class GasSampler {
   virtual void sample(std::span<const Vec3> positions, std::span<GasSample> out) const {
     for (std::size_t i = 0; i < positions.size(); ++i) out[i] = sample_at(positions[i]);
   }
+  /// A number that changes whenever the gas this sampler reads may have changed, so that a sample
+  /// taken at the same revision and point can be reused (DragOptions::resample_distance); nullopt
+  /// (the default): no such promise, every sample is taken anew.
+  virtual std::optional<std::uint64_t> revision() const { return std::nullopt; }
 };
 
 /// A gas in uniform motion: the same velocity, vorticity and gas fraction everywhere.
@@ -39,6 +45,7 @@ class UniformGas final : public GasSampler {
   explicit UniformGas(const Vec3& velocity, double gas_fraction = 1.0,
                       const Vec3& vorticity = Vec3::Zero());
   GasSample sample_at(const Vec3&) const override { return sample_; }
+  std::optional<std::uint64_t> revision() const override { return 0; }  // never changes
 
  private:
   GasSample sample_;
