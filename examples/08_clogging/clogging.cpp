@@ -14,7 +14,8 @@
 //      accuracy (--fluid-step, 0.05 r_f/U0) rather than by the particles' contact step;
 //   3. the particles (Eq. 4): JKR contact with damping, sliding, twisting and rolling resistance
 //      (Eqs. 6–8, clog::contact), drag and drag torque from the interpolated gas (Eq. 5,
-//      Benyahia closure, clog::drag), Coulomb repulsion (Eqs. 9–10, clog::electrostatics) over
+//      Benyahia closure, clog::drag; the gas sampled anew once a particle moved
+//      --drag-resample-distance), Coulomb repulsion (Eqs. 9–10, clog::electrostatics) over
 //      the images --coulomb-images selects (default open: the domain's particles at their minimum
 //      image, as the paper's open FMM), refreshed when some charge has moved --coulomb-refresh-distance,
 //      the deposit's own field cached and updated charge by charge (--coulomb-cache-distance);
@@ -35,6 +36,7 @@
 //      build/bin/clog_clogging [--t-end 120] [--kappa-q 0.079] [--surface-energy 0.012]
 //        [--volume-fraction 0.005] [--grid-spacing 2] [--fiber-x 50] [--coulomb-refresh 200] [--coulomb-refresh-distance 0.05]
 //        [--coulomb-method auto] [--coulomb-images open] [--coulomb-cache-distance 0.01] [--coulomb-no-cache]
+//        [--drag-resample-distance 0.001]
 //        [--max-substeps 10000] [--clog-window 10]
 //        [--frames 24] [--seed 1] [--output out/08_clogging] [--restart FILE] [--quiet]
 //        [--particle-radius 1] [--adhesion-parameter AD] [--snapshots N,N,...] [--kernel-width 3]
@@ -91,6 +93,7 @@ struct Parameters {
   std::string coulomb_images = "open";        // which images the Coulomb sum includes: open, shell, all (README)
   bool coulomb_cache = true;                  // --coulomb-no-cache: sum the deposit's own field at every evaluation
   double coulomb_cache_distance = 0.01;       // the deposit's cached field updated where a charge moved this far (r_p)
+  double drag_resample_distance = 1e-3;       // --drag-resample-distance: a drag sample kept until its particle moved this far (r_p)
   int max_substeps = 10000;                   // cap on particle steps per fluid step
   std::string stepping = "multi-rate";        // multi-rate (per-particle rates) or single-rate (the reference)
   int particle_step_in_collision = 0;         // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
@@ -140,6 +143,8 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.flag("--coulomb-no-cache", p.coulomb_cache, "sum the deposit's own Coulomb field anew at each evaluation", false);
   cli.add("--coulomb-cache-distance", p.coulomb_cache_distance,
           "the deposit's cached Coulomb field is updated for a charge that moved this far, in r_p").range(0.0, 1.0);
+  cli.add("--drag-resample-distance", p.drag_resample_distance,
+          "the gas sampled anew for the drag once a particle moved this far, in r_p (0: once it moved)").range(0.0, 0.1);
   cli.add("--max-substeps", p.max_substeps, "cap on particle steps per fluid step").range(1, 1e6);
   cli.add("--stepping", p.stepping, "per-particle rates, or the fully resolved reference").choices({"multi-rate", "single-rate"});
   cli.add("--particle-step", p.particle_step_in_collision, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
@@ -201,7 +206,7 @@ std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
                      "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, adaptive = {}, "
-                     "rest = {} U0 {} F_St{}{}{}{}{}",
+                     "rest = {} U0 {} F_St{}{}{}{}{}{}",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
                      p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
@@ -219,7 +224,10 @@ std::string run_identity(const Parameters& p) {
                      !p.coulomb_cache ? std::string(", coulomb_cache = off")
                      : p.coulomb_cache_distance == 0.01
                          ? std::string()
-                         : fmt::format(", coulomb_cache_distance = {} r_p", p.coulomb_cache_distance));
+                         : fmt::format(", coulomb_cache_distance = {} r_p", p.coulomb_cache_distance),
+                     // Likewise the drag's reused samples (default since the seventeenth session).
+                     p.drag_resample_distance == 1e-3 ? std::string()
+                         : fmt::format(", drag_resample_distance = {} r_p", p.drag_resample_distance));
 }
 
 int main(int argc, char** argv) try {
@@ -241,16 +249,15 @@ int main(int argc, char** argv) try {
 
   // Step 2: the gas, steady in the clean pore; k0 = μ U0 X / ΔP0. The linear solves of the time
   // steps stop at --gas-tolerance relative residual (benchmarks/README.md: its price in k/k0).
-  TimerTable gas_timers;
-  const std::size_t t_steady = gas_timers.add("gas: clean pore steady state");
   fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {fiber.get()},
                        {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = par.gas_tolerance,
                         .pressure_tolerance = par.gas_tolerance});
   // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
   // two cells thick — a tenth of the cost — copied into every z layer, and polished in 3-D.
+  TimerTable gas_timers;
   fluid::SteadyReport steady;
   {
-    ScopedTimer timer(gas_timers, t_steady);
+    ScopedTimer timer(gas_timers, gas_timers.add("gas: clean pore steady state"));
     steady = fluid::solve_steady_z_invariant(gas, {.slab_tolerance = 1e-7, .tolerance = 1e-6, .max_steps = 5000});
   }
   const double dp0 = gas.pressure_drop(0);
@@ -284,12 +291,11 @@ int main(int argc, char** argv) try {
                                                                 .max_impact_speed = 4 * par.U0,
                                                                 .oscillation_steps = par.oscillation_steps});
   auto& drag_effect = sim.add_effect<drag::DragEffect>(GasProperties{.viscosity = par.mu, .density = par.rho_f},
-                                                       sampler, drag::make_drag_closure("benyahia"));
-  // The rates (DESIGN.md, "One coupled step"): the collision step Δt_c resolves the JKR contact
-  // (0.9 × its stable step). Single-rate stepping moves every particle at Δt_c; multi-rate
-  // stepping moves free particles at Δt_p = n Δt_c, a twentieth of the drag's relaxation time
-  // (rotational, τ_Ω ≈ 9 μs at r_p = 1 μm) and of the time to travel 0.05 r_p at 4 U0, whichever
-  // is shorter, and sub-steps at Δt_c only the particles that touch or are about to.
+                                                       sampler, drag::make_drag_closure("benyahia"),
+                                                       drag::DragOptions{.resample_distance = par.drag_resample_distance * rp});
+  // The rates (DESIGN.md, "One coupled step"; README): Δt_c resolves the JKR contact (0.9 × its
+  // stable step); multi-rate stepping moves free particles at Δt_p = n Δt_c, the shorter of a
+  // twentieth of the drag's relaxation time and the time to travel 0.05 r_p at 4 U0.
   const double dt_p = sim.choose_time_steps({.radius = rp, .density = par.rho_p},
                                             {.travel = 0.05 * rp, .speed = 4 * par.U0,
                                              .substeps = par.particle_step_in_collision});
@@ -346,21 +352,13 @@ int main(int argc, char** argv) try {
   if (!par.restart.empty()) {
     recorder.restart(par.restart);  // particles, gas and measurements as the run left them
     runner.coupling().resume_deposit();  // the gas fractions came with the checkpoint
-    fmt::print("  restarted from {} at t~ = {:.3f} with {} particles\n", par.restart, sim.time() / par.time_unit(),
-               sim.particles().size());
+    fmt::print("  restarted from {} at t~ = {:.3f}\n", par.restart, sim.time() / par.time_unit());
   } else {
     runner.coupling().update_gas_fraction();
   }
-  fmt::print("  {} stepping: particle step {:.3g} s, collision step {:.3g} s, charge {:.3g} C, Coulomb {}, "
-             "t_end = {} r_f/U0 = {:.3g} s\n",
-             par.stepping, dt_p, dt_c, q,
-             (par.coulomb_refresh_distance > 0 ? fmt::format("when a charge has moved {} r_p", par.coulomb_refresh_distance)
-                                               : fmt::format("every {} particle steps", coulomb_period)) +
-                 (par.caches_deposit()
-                      ? fmt::format(" (the deposit's own field cached, updated where a charge moved {} r_p)",
-                                    par.coulomb_cache_distance)
-                      : std::string()),
-             par.t_end_tilde, t_end);
+  fmt::print("  {} stepping: particle step {:.3g} s, collision step {:.3g} s, charge {:.3g} C, t_end = {} r_f/U0 = "
+             "{:.3g} s (every setting in {}/run.txt)\n",
+             par.stepping, dt_p, dt_c, q, par.t_end_tilde, t_end, par.output);
 
   // Step 5: the coupled loop; after every fluid step the deposit, N*, snapshots, ΔP, the series
   // row, and the early ends of --stop-at-deposit and --stop-when-clogged.
@@ -378,19 +376,13 @@ int main(int argc, char** argv) try {
   if (!recorder.restarted()) record();  // the row of t = 0 (a restart has the row of its checkpoint)
   recorder.begin();
   std::string stopped_early;  // why the run ended before t_end (empty: it did not)
-  fluid::GasStepTally gas_tally;
   auto observe = [&](const coupling::CoupledStepReport& report) {
     last_dt_f = report.fluid_time_step;
-    gas_tally.add(report.gas);
     measured.observe(sim);
     const std::size_t deposited = measured.deposited();
     snapshots.observe(deposited, sim, gas);
     dp = gas.pressure_drop(0);
-    if (!std::isfinite(dp) || !(dp > 0.0))
-      throw Error(fmt::format("the gas state is not physical at t~ = {:.4f} (step {}): pressure drop {} Pa (gas solves "
-                              "converged: {}); no output written after the last complete frame",
-                              sim.time() / par.time_unit(), sim.step_count(), dp, report.gas.converged()));
-    record();
+    record();  // a pressure drop that is not physical stops the run here, before its row is written
     if (par.stop_at_deposit > 0 && deposited >= std::size_t(par.stop_at_deposit))
       stopped_early = fmt::format("N_dep = {} reached --stop-at-deposit {}", deposited, par.stop_at_deposit);
     else if (par.stop_when_clogged && measured.monitor().clogged())
@@ -402,29 +394,15 @@ int main(int argc, char** argv) try {
   if (!stopped_early.empty()) fmt::print("  stopped at t~ = {:.2f}: {}\n", sim.time() / par.time_unit(), stopped_early);
   recorder.finish();
 
-  const analysis::ClogMonitor& monitor = measured.monitor();
-  if (par.explain) {  // the k/k0 budget of the final state (docs/reproduction.md, "the k/k0 drop")
-    const analysis::DragBudget b = analysis::drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force);
-    const analysis::SteadyBudget budget = analysis::steady_pressure_budget(gas, dp0);
-    fmt::print("  k/k0 budget of the final state: k0/k - 1 = {:.4f}; drag shares: deposit {:.4f}, on the fiber {:.4f}, "
-               "free {:.4f}; steady gas around the frozen particles{}: {:.4f}, with their drag reaction alone: "
-               "{:.4f}, with their volume alone: {:.4f}\n",
-               1.0 / monitor.permeability_ratio() - 1.0, b.deposit, b.on_fiber, b.free,
-               budget.converged ? "" : " (NOT converged)", budget.full, budget.drag_only, budget.volume_only);
-  }
-  fmt::print("  injected {}, deposited {}, through the gap N* = {}, passed the outlet {}, in the domain {}, "
-             "k/k0 = {:.3f}, {}\n",
-             sim.inlet()->injected_count(), measured.deposited(), measured.passed(), sim.outlet().count(axis_x, 1),
-             sim.particles().size(), monitor.permeability_ratio(),
-             monitor.clogged() ? fmt::format("clogged at t~ = {:.1f} (N* = {}, N_dep = {})", *monitor.clog_time() / par.time_unit(),
-                                             monitor.penetrated_before_clogging(), monitor.deposited())
-                               : fmt::format("not clogged (clogged means: nothing through the gap for {} t~)", par.clog_window_tilde));
+  if (par.explain)  // the k/k0 budget of the final state (docs/reproduction.md, "the k/k0 drop")
+    fmt::print("  {} (the final state)\n",
+               describe(analysis::drag_budget(drag_probe, *sampler, sim, dp0, par.U0, probe_force),
+                        analysis::steady_pressure_budget(gas, dp0), measured.monitor().permeability_ratio()));
+  fmt::print("  {}\n", measured.describe(sim, par.time_unit(), "t~"));
   fmt::print("  {}\n", recorder.summary());
-  fmt::print("  gas: {}\n", gas_tally.describe(par.gas_tolerance));
+  fmt::print("  gas: {}\n", runner.gas_steps().describe(par.gas_tolerance));
   if (multi_rate) fmt::print("  multi-rate stepping: {}\n", describe(sim.multi_rate_stats()));
-  TimerTable table = runner.timers();  // the particle stages, then the gas
-  table.merge(gas_timers);
-  fmt::print("\nTiming:\n{}", table.format());
+  fmt::print("\nTiming:\n{}", runner.timers().merge(gas_timers).format());  // the particle stages, then the gas
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "error: %s\n", e.what());

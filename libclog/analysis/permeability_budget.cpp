@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "clog/analysis/deposit.hpp"
 
 namespace clog::analysis {
@@ -47,6 +49,14 @@ SteadyBudget steady_pressure_budget(fluid::GasSolver& gas, double dp0, double to
     std::copy(coefficient[d].begin(), coefficient[d].end(), gas.interphase_coefficient()[d].begin());
   }
   return b;
+}
+
+std::string describe(const DragBudget& drag, const SteadyBudget& steady, double permeability_ratio) {
+  return fmt::format("k/k0 budget: k0/k - 1 = {:.4f}; drag shares: deposit {:.4f}, on the fiber {:.4f}, free {:.4f}; "
+                     "steady gas around the frozen particles{}: {:.4f}, with their drag reaction alone: {:.4f}, with "
+                     "their volume alone: {:.4f}",
+                     1.0 / permeability_ratio - 1.0, drag.deposit, drag.on_fiber, drag.free,
+                     steady.converged ? "" : " (NOT converged)", steady.full, steady.drag_only, steady.volume_only);
 }
 
 }  // namespace clog::analysis

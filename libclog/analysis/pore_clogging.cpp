@@ -1,5 +1,9 @@
 #include "clog/analysis/pore_clogging.hpp"
 
+#include <cmath>
+
+#include <fmt/format.h>
+
 #include "clog/core/error.hpp"
 
 namespace clog::analysis {
@@ -31,7 +35,24 @@ void PoreClogging::observe(Simulation& sim) {
 }
 
 bool PoreClogging::record(const Simulation& sim, double pressure_drop) {
+  if (!std::isfinite(pressure_drop) || !(pressure_drop > 0.0))
+    throw Error(fmt::format("PoreClogging: the gas state is not physical at t = {:.6g} s (step {}): pressure drop {} "
+                            "Pa (valid: finite and > 0)",
+                            sim.time(), sim.step_count(), pressure_drop));
   return monitor_.record(sim.time(), pressure_drop, passed_, deposited_);
+}
+
+std::string PoreClogging::describe(const Simulation& sim, double time_unit, std::string_view time_name) const {
+  const std::string outcome =
+      monitor_.clogged()
+          ? fmt::format("clogged at {} = {:.1f} (N* = {}, N_dep = {})", time_name, *monitor_.clog_time() / time_unit,
+                        monitor_.penetrated_before_clogging(), monitor_.deposited())
+          : fmt::format("not clogged (clogged means: nothing through the gap for {:.3g} {})",
+                        params_.clog_window / time_unit, time_name);
+  return fmt::format("injected {}, deposited {}, through the gap N* = {}, passed the outlet {}, in the domain {}, "
+                     "k/k0 = {:.3f}, {}",
+                     sim.inlet() ? sim.inlet()->injected_count() : 0, deposited_, passed_,
+                     sim.outlet().count(axis_x, 1), sim.particles().size(), monitor_.permeability_ratio(), outcome);
 }
 
 void PoreClogging::save(BinaryWriter& out) const {

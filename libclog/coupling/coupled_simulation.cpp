@@ -28,6 +28,7 @@ bool CoupledSimulation::run_until(double t_end, const Observer& observe) {
     const double steps_left = std::max(1.0, std::ceil(left / limit - 1e-9));
     const double dt_f = std::max(dt_p, std::floor(left / steps_left / dt_p + 0.5) * dt_p);
     const CoupledStepReport report = coupling_.advance(dt_f);
+    gas_steps_.add(report.gas);
     if (observe && !observe(report)) return false;
   }
   return true;

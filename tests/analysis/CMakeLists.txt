@@ -5,6 +5,7 @@ clog_add_test_suite(analysis
     test_dimensionless.cpp
     test_fits.cpp
     test_permeability.cpp
+    test_pore_clogging.cpp
     test_pore_crossing.cpp
     test_voronoi.cpp
   LIBS clog::analysis)

@@ -9,6 +9,7 @@
 /// ones, each sum over ΔP0 is that group's share of k0/k − 1; the rest is the gas's response to
 /// the particles' volume (φ_f) and its transient.
 
+#include <string>
 #include <vector>
 
 #include "clog/core/simulation.hpp"
@@ -40,5 +41,9 @@ struct SteadyBudget {
   bool converged = true;  ///< all three steady solves converged
 };
 SteadyBudget steady_pressure_budget(fluid::GasSolver& gas, double dp0, double tolerance = 1e-7, int max_steps = 5000);
+
+/// One line of the k/k0 budget: k0/k − 1 from `permeability_ratio` (k/k0), the drag shares and
+/// the steady pressure budget.
+std::string describe(const DragBudget& drag, const SteadyBudget& steady, double permeability_ratio);
 
 }  // namespace clog::analysis

@@ -6,6 +6,8 @@
 /// together so that a driver observes, records and checkpoints them as one.
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "clog/analysis/deposit.hpp"
@@ -36,9 +38,13 @@ class PoreClogging {
   /// Marks the deposit (flag_deposited) and counts N* on the current state (once the neighbour
   /// list exists: before the first step the deposit is empty).
   void observe(Simulation& sim);
-  /// One sample of the clogging monitor: the current time, ΔP (Pa, > 0) and the last observe()'s
-  /// counts; returns whether this sample finds the pore clogged.
+  /// One sample of the clogging monitor: the current time, ΔP (Pa) and the last observe()'s
+  /// counts; returns whether this sample finds the pore clogged. clog::Error when ΔP is not
+  /// finite and positive (a gas state that is not physical), naming the time and step.
   bool record(const Simulation& sim, double pressure_drop);
+  /// One line of the run's outcome: injected, N_dep, N*, passed the outlet, in the domain, k/k0,
+  /// and when it clogged (times in units of `time_unit` s, named `time_name`).
+  std::string describe(const Simulation& sim, double time_unit = 1.0, std::string_view time_name = "s") const;
 
   std::size_t deposited() const { return deposited_; }  ///< N_dep at the last observe()
   std::uint64_t passed() const { return passed_; }      ///< N* so far

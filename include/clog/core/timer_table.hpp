@@ -29,7 +29,10 @@ class TimerTable {
   };
   const std::vector<Entry>& entries() const { return entries_; }
   /// Appends the entries of `other` (calls and seconds as they are): one report of several tables.
-  void merge(const TimerTable& other) { entries_.insert(entries_.end(), other.entries_.begin(), other.entries_.end()); }
+  TimerTable& merge(const TimerTable& other) {
+    entries_.insert(entries_.end(), other.entries_.begin(), other.entries_.end());
+    return *this;
+  }
   double total_seconds() const;
   /// The table as text: name, calls, total wall seconds, mean per call, share of the total.
   std::string format() const;

@@ -37,6 +37,8 @@ class CoupledSimulation {
   bool run_until(double t_end, const Observer& observe);
 
   TwoWayCoupling& coupling() { return coupling_; }
+  /// The gas steps taken by run_until so far: iterations, misses, continuity residual.
+  const fluid::GasStepTally& gas_steps() const { return gas_steps_; }
   const Simulation& particles() const { return particles_; }
   /// One table of every stage: the particles' (Simulation::timers) and the gas's.
   TimerTable timers() const;
@@ -46,6 +48,7 @@ class CoupledSimulation {
   Simulation& particles_;
   TwoWayCoupling coupling_;
   FluidSchedule schedule_;
+  fluid::GasStepTally gas_steps_;
 };
 
 }  // namespace clog::coupling
