@@ -14,7 +14,8 @@ namespace {
 
 // The structs a batch reads four doubles at a time: doubles only, no padding.
 static_assert(sizeof(ContactConstants) == 11 * sizeof(double));
-static_assert(sizeof(ContactState) == 8 * sizeof(double) && offsetof(ContactState, rolling) == 3 * sizeof(double) &&
+static_assert(sizeof(ContactState) == 8 * sizeof(double) &&
+              offsetof(ContactState, rolling) == 3 * sizeof(double) &&
               offsetof(ContactState, twisting) == 6 * sizeof(double));
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
 
@@ -125,8 +126,9 @@ void ContactBatch::evaluate(const ContactLaws& laws, const BatchInputs& in, doub
     state.rolling.x = f[3];
     gather_fields(history, 4, f);
     state.rolling.y = f[0], state.rolling.z = f[1], state.twisting = f[2], state.root = f[3];
-    k = {d / distance, load(touch_) - distance, gather_vec3(v_i) - gather_vec3(v_j), gather_vec3(w_i),
-         gather_vec3(w_j), lever_i, lever_j};
+    k = {d / distance,     load(touch_) - distance, gather_vec3(v_i) - gather_vec3(v_j),
+         gather_vec3(w_i), gather_vec3(w_j),        lever_i,
+         lever_j};
   } else
 #endif
   {
@@ -154,9 +156,11 @@ void ContactBatch::evaluate(const ContactLaws& laws, const BatchInputs& in, doub
   if (!advance) return;
 #if defined(__AVX__)
   if constexpr (transposed_gathers) {  // the history back, two transposes and a row per lane
-    const __m256d lo[4] = {static_cast<__m256d>(state.sliding.x), static_cast<__m256d>(state.sliding.y),
-                           static_cast<__m256d>(state.sliding.z), static_cast<__m256d>(state.rolling.x)};
-    const __m256d hi[4] = {static_cast<__m256d>(state.rolling.y), static_cast<__m256d>(state.rolling.z),
+    const __m256d lo[4] = {
+        static_cast<__m256d>(state.sliding.x), static_cast<__m256d>(state.sliding.y),
+        static_cast<__m256d>(state.sliding.z), static_cast<__m256d>(state.rolling.x)};
+    const __m256d hi[4] = {static_cast<__m256d>(state.rolling.y),
+                           static_cast<__m256d>(state.rolling.z),
                            static_cast<__m256d>(state.twisting), static_cast<__m256d>(state.root)};
     __m256d rows_lo[4], rows_hi[4];
     transpose(lo, rows_lo);
