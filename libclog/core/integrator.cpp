@@ -7,7 +7,9 @@
 namespace clog {
 
 namespace {
-constexpr std::size_t min_parallel = 20000;  // particles: these loops are a few ns per particle
+// particles: these loops are a few ns per particle, so from a few thousand two threads gain over a
+// parallel region's ~1-2 us (the contact cake of 1e4: 4.6 -> 5.0 M particle-steps/s on two threads)
+constexpr std::size_t min_parallel = 4096;
 }
 
 void kick(ParticleStore& particles, double h) {
