@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "clog/core/error.hpp"
+#include "clog/core/parallel.hpp"
 #include "clog/core/simulation.hpp"
 
 namespace clog {
@@ -25,6 +26,9 @@ void drift_one(ParticleStore& p, const Domain& domain, std::size_t i, double h) 
   auto q = p.orientation();
   q[i] = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized())) * q[i]).normalized();
 }
+
+// members: their kicks and drifts are a few ns each, against ~1-2 us for a parallel region
+constexpr std::size_t parallel_members = 1024;
 
 }  // namespace
 
@@ -238,6 +242,10 @@ void Simulation::kick_colliding(double h) {
   kick_members(h, particles_.collision_force(), particles_.collision_torque(), true);
 }
 
+void Simulation::drift_members(double h) {
+  parallel_for(members_.size(), parallel_members, [&](std::size_t s) { drift_one(particles_, domain_, members_[s], h); });
+}
+
 void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<const Vec3> Mc, bool held) {
   auto v = particles_.velocity();
   auto w = particles_.angular_velocity();
@@ -246,10 +254,11 @@ void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<cons
   const auto F = particles_.force();
   const auto M = particles_.torque();
   const bool torque = particles_.has(OptionalField::torque);
-  for (std::uint32_t i : members_) {
+  parallel_for(members_.size(), parallel_members, [&](std::size_t s) {
+    const std::uint32_t i = members_[s];
     v[i] += (h / m[i]) * (held ? Vec3(Fc[i] + F[i]) : Fc[i]);
     if (torque) w[i] += (h / I[i]) * (held ? Vec3(Mc[i] + M[i]) : Mc[i]);
-  }
+  });
 }
 
 Simulation::SubstepPlan Simulation::plan_substeps(double dt) {
@@ -296,7 +305,7 @@ void Simulation::substep_one_level(double dt, int substeps, const CollisionSet& 
     {
       ScopedTimer timer(timers_, timer_integrate_);
       kick_colliding(s == 0 ? 0.5 * dc : dc);
-      for (std::uint32_t i : members_) drift_one(particles_, domain_, i, dc);
+      drift_members(dc);
     }
     compute_fast_forces(set, time_ + (s + 1) * dc, step_ + 1, dc);
   }
@@ -336,7 +345,7 @@ void Simulation::substep_two_levels(double dt, const SubstepPlan& plan) {
       {
         ScopedTimer timer(timers_, timer_integrate_);
         kick_members(f == 0 ? 0.5 * h : h, Ff, Mf, false);
-        for (std::uint32_t i : members_) drift_one(particles_, domain_, i, h);
+        drift_members(h);
       }
       compute_fast_forces(fine, time_ + (c * n + f + 1) * h, step_ + 1, h);
     }

@@ -143,9 +143,10 @@ class Simulation {
   void kick_free(double h);
   void kick_colliding(double h);
   // v += h F / m (and ω += h M / I) on the colliding particles, from a collision-force buffer,
-  // plus the held slow forces when `held` (serial: in parallel, or fused with the drift, it was
-  // slower on the scene, benchmarks/README.md).
+  // plus the held slow forces when `held`; in parallel from 1 024 members (fused with the drift it
+  // was slower on the scene, benchmarks/README.md).
   void kick_members(double h, std::span<const Vec3> force, std::span<const Vec3> torque, bool held);
+  void drift_members(double h);  // the colliding particles' drift over h
   // Multi-rate: the sub-steps of this particle step from the members' needs (the file comment of
   // multi_rate.hpp, "Sub-step" and "Two levels"); marks fine_ when it splits into two levels.
   struct SubstepPlan {
