@@ -48,8 +48,6 @@ CLOG_LANES_INLINE LaneVec<Lanes> gather_vec3(const Vec3* const v[4]) {
   transpose(r, t);
   return {Lanes(t[0]), Lanes(t[1]), Lanes(t[2])};
 }
-#else
-constexpr bool transposed_gathers = false;
 #endif
 
 using Column = std::array<double, ContactBatch::width>;  // one double per lane
