@@ -8,7 +8,7 @@ namespace clog::coupling {
 GridGasSampler::GridGasSampler(const fluid::GasSolver& gas) : gas_(gas) { refresh(); }
 
 void GridGasSampler::refresh() {
-  ++revision_;
+  ++refreshes_;
   std::vector<Vec3>& w = cell_vorticity_;
   gas_.cell_vorticity(w);
   for (int a = 0; a < 3; ++a) {

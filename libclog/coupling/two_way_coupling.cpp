@@ -110,7 +110,6 @@ std::size_t TwoWayCoupling::update_gas_fraction() {
     phi_f_previous_[c] = gas_fraction(solid_previous_[c], false);
   }
   gas_.set_gas_fraction(phi_f_, phi_f_previous_);
-  sampler_->refresh();  // a new revision of the gas for the drag's reused samples
   return clamped;
 }
 

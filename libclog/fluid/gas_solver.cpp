@@ -198,6 +198,7 @@ void GasSolver::set_gas_fraction(std::span<const double> phi_f) {
   for (double v : phi_f)
     if (!(v > 0.0 && v <= 1.0)) throw_out_of_range("GasSolver::set_gas_fraction", "gas fraction phi_f", v, "(0, 1]");
   std::copy(phi_f.begin(), phi_f.end(), gas_fraction_.begin());
+  ++revision_;
 }
 
 void GasSolver::set_gas_fraction(std::span<const double> phi_f, std::span<const double> phi_f_previous) {
@@ -313,6 +314,7 @@ void GasSolver::explicit_terms(FaceField& out) const {
 
 GasStepReport GasSolver::step(double dt) {
   require_positive("GasSolver::step", "dt", dt);
+  ++revision_;
   const double rho = gas_.density, mu = gas_.viscosity, h = grid_.spacing();
   GasStepReport report;
   compute_face_fraction(gas_fraction_, phi_face_);

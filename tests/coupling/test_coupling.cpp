@@ -44,6 +44,31 @@ TEST_CASE("Trilinear interpolation reproduces a linear gas velocity exactly", "[
   }
 }
 
+TEST_CASE("The grid sampler's revision changes with every gas step, gas fraction and refresh, and only then",
+          "[coupling][interpolation]") {
+  // What the drag's reused samples rely on (DragOptions::resample_distance): a sample taken at one
+  // revision is the gas of every later call with the same revision.
+  Domain domain({0, 0, 0}, {8 * kRp, 8 * kRp, 8 * kRp}, {false, true, true});
+  fluid::GasSolver gas(domain, {}, fluid::FlowBoundaries::inlet_outlet_x(0.1), {}, {.spacing = 2 * kRp});
+  GridGasSampler sampler(gas);
+  const Vec3 x(3 * kRp, 4 * kRp, 4 * kRp);
+  auto revision = [&] { return sampler.revision().value(); };
+  const std::uint64_t r0 = revision();
+  const drag::GasSample before = sampler.sample_at(x);
+  CHECK(revision() == r0);  // sampling changes nothing
+  std::vector<double> phi(gas.grid().cell_count(), 0.9);
+  gas.set_gas_fraction(phi, phi);
+  const std::uint64_t r1 = revision();
+  CHECK(r1 != r0);
+  CHECK(sampler.sample_at(x).gas_fraction == Approx(0.9).epsilon(1e-14));  // the new φ_f, seen live
+  CHECK(before.gas_fraction == 1.0);
+  gas.step(1e-6);
+  const std::uint64_t r2 = revision();
+  CHECK(r2 != r1);
+  sampler.refresh();
+  CHECK(revision() != r2);
+}
+
 TEST_CASE("Deposition conserves what it deposits and is smooth on grids finer than the kernel",
           "[coupling][deposition]") {
   Domain domain({0, 0, 0}, {40 * kRp, 30 * kRp, 8 * kRp}, {false, true, true});

@@ -11,15 +11,15 @@ namespace clog::coupling {
 
 class GridGasSampler final : public drag::GasSampler {
  public:
-  /// `gas` must outlive the sampler. Call refresh() after every change of the gas: a fluid step, a
-  /// new gas fraction, a restored state.
+  /// `gas` must outlive the sampler. Call refresh() after every change of the gas velocity (a
+  /// fluid step, a restored state).
   explicit GridGasSampler(const fluid::GasSolver& gas);
 
-  /// Caches the cell-centred vorticity of the current gas velocity and starts a new revision.
+  /// Caches the cell-centred vorticity of the current gas velocity.
   void refresh();
   drag::GasSample sample_at(const Vec3& x) const override;
-  /// Counts the refresh() calls.
-  std::optional<std::uint64_t> revision() const override { return revision_; }
+  /// Changes with the gas's own revision (its steps and gas fractions) and with every refresh().
+  std::optional<std::uint64_t> revision() const override { return gas_.revision() + refreshes_; }
 
   /// Trilinear interpolation of a field whose nodes are the cell centres shifted by −h/2 along
   /// `shift_axis` (−1: cell centres); beyond the last node of a bounded axis the end value holds.
@@ -38,7 +38,7 @@ class GridGasSampler final : public drag::GasSampler {
   const fluid::GasSolver& gas_;
   std::array<std::vector<double>, 3> vorticity_;  // per component, cell-centred
   std::vector<Vec3> cell_vorticity_;              // refresh() scratch
-  std::uint64_t revision_ = 0;
+  std::uint64_t refreshes_ = 0;
 };
 
 }  // namespace clog::coupling

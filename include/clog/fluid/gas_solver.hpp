@@ -13,6 +13,7 @@
 /// ⟨I_fp⟩ = −⟨∇P⟩. The drag closures of clog::drag are written for this (friction_factor.hpp).
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,10 @@ class GasSolver {
   /// The coupling uses it so that volume which crossed the boundary with a particle — injected at
   /// the inlet, removed at the outlet — is no source or sink of gas (TwoWayCoupling).
   void set_gas_fraction(std::span<const double> phi_f, std::span<const double> phi_f_previous);
+  /// Changes with every step() and every set_gas_fraction(): what a cache of the gas (the drag's
+  /// reused samples, GridGasSampler::revision) compares. Writes through the non-const accessors do
+  /// not count.
+  std::uint64_t revision() const { return revision_; }
   /// I_fp of Eq. (3) on the faces (N/m³): the drag the particles receive, per unit volume; the gas
   /// feels −I_fp. Written by the coupling, read by the next step.
   FaceField& interphase_momentum() { return interphase_; }
@@ -153,6 +158,7 @@ class GasSolver {
   MultigridCG pressure_solver_;
   FaceField velocity_, interphase_, interphase_coefficient_, explicit_, phi_face_old_, phi_face_;
   CellField pressure_, gas_fraction_, gas_fraction_old_, psi_, pressure_rhs_, divergence_, residual_;
+  std::uint64_t revision_ = 0;
   mutable CellField velocity_divergence_, centred_flux_;  // explicit_terms() scratch: ∇·v, φ_f v_d²
   mutable FaceField mass_flux_;                            // and φ_f v_a on the faces
   mutable std::vector<Vec3> cell_velocity_scratch_;  // of cell_vorticity()
