@@ -19,8 +19,9 @@
 ///              −ρ/Δt ∇·v of the clean start (uniform U0, no slip on the fiber: the divergence the
 ///              first projection removes), zero initial guess, tolerance 1e-10: the median of
 ///              --pressure-repeats solves (pressure_seconds) and its iterations.
+/// Each for both coarse spaces of the multigrid (--coarse-space both) or one.
 /// Writes DIR/fluid_step.csv
-///   (spacing_rp,cells,threads,construct_seconds,warmup_steps,timed_steps,step_seconds,
+///   (coarse_space,spacing_rp,cells,threads,construct_seconds,warmup_steps,timed_steps,step_seconds,
 ///    step_pressure_iterations,step_momentum_iterations,pressure_seconds,pressure_iterations,
 ///    pressure_residual,pressure_levels).
 ///
@@ -32,12 +33,13 @@
 ///
 /// Steady pore (--steady): solve_steady(1e-8, 400) from the clean start at each spacing of
 /// --steady-spacings, 2 threads; writes DIR/fluid_steady.csv
-/// (spacing_rp,cells,threads,steps,converged,velocity_change,seconds,pressure_drop_pa).
+/// (coarse_space,spacing_rp,cells,threads,steps,converged,velocity_change,seconds,pressure_drop_pa).
 ///
 /// Usage: clog_bench_fluid [--out DIR] [--spacings LIST] [--threads LIST] [--steps N]
 ///                         [--warmup N] [--max-seconds S] [--pressure-repeats N]
 ///                         [--cylinder-n LIST] [--no-pore] [--no-cylinder] [--steady]
-///                         [--steady-spacings LIST] [--wait-idle S]
+///                         [--steady-spacings LIST] [--coarse-space both|aggregation|interpolating]
+///                         [--wait-idle S]
 /// LISTs are comma separated; spacings in units of r_p.
 
 #include <algorithm>
@@ -101,8 +103,21 @@ struct Options {
   std::vector<double> cylinder_n{4, 6, 8, 12, 16, 24, 32};
   bool pore = true, cylinder = true, steady = false;
   std::vector<double> steady_spacings{2, 1};
+  std::string coarse_space = "both";
   int wait_idle = 0;
 };
+
+/// The coarse spaces --coarse-space names.
+std::vector<fl::MultigridCG::CoarseSpace> coarse_spaces(const Options& o) {
+  using S = fl::MultigridCG::CoarseSpace;
+  if (o.coarse_space == "aggregation") return {S::aggregation};
+  if (o.coarse_space == "interpolating") return {S::interpolating};
+  return {S::aggregation, S::interpolating};
+}
+
+const char* name(fl::MultigridCG::CoarseSpace s) {
+  return s == fl::MultigridCG::CoarseSpace::aggregation ? "aggregation" : "interpolating";
+}
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -120,6 +135,8 @@ Options parse(int argc, char** argv) {
   cli.flag("--no-cylinder", o.cylinder, "leave out the cylinder array", false);
   cli.flag("--steady", o.steady, "also time the steady state of the clean pore");
   cli.add("--steady-spacings", o.steady_spacings, "grid spacings of --steady, in r_p").range(0.25, 10);
+  cli.add("--coarse-space", o.coarse_space, "the multigrid's coarse space (both: each in turn)")
+      .choices({"both", "aggregation", "interpolating"});
   clog::bench::parse_or_exit(cli, argc, argv);
   return o;
 }
@@ -139,9 +156,10 @@ std::string list_text(const std::vector<double>& v) {
 struct Pore {
   clog::Domain domain{{0, 0, 0}, {300 * kRp, 30 * kRp, 40 * kRp}, {false, true, true}};
   clog::CylinderWall fiber{Vec3(100 * kRp, 0, 0), Vec3(0, 0, 1), 10 * kRp};
-  fl::GasSolver make(double h) const {
-    return fl::GasSolver(domain, {.viscosity = kMu, .density = kRho}, fl::FlowBoundaries::inlet_outlet_x(kU0), {&fiber},
-                         fl::GasSolverSettings{.spacing = h});
+  fl::GasSolver make(double h, fl::MultigridCG::CoarseSpace space) const {
+    return fl::GasSolver(domain, {.viscosity = kMu, .density = kRho},
+                         fl::FlowBoundaries::inlet_outlet_x(kU0), {&fiber},
+                         fl::GasSolverSettings{.spacing = h, .coarse_space = space});
   }
 };
 
@@ -203,65 +221,76 @@ void pore_steps(const Options& opt) {
   csv << clog::bench::csv_header(clog::bench::join_threads(threads))
       << ", pore=300x30x40 r_p, r_p=1e-6 m, U0=0.1 m/s, dt=1e-5 s, tolerance=1e-10, warmup="
       << opt.warmup << ", steps<=" << opt.steps << ", max_seconds=" << opt.max_seconds << "\n";
-  csv << "spacing_rp,cells,threads,construct_seconds,warmup_steps,timed_steps,step_seconds,"
+  csv << "coarse_space,spacing_rp,cells,threads,construct_seconds,warmup_steps,timed_steps,step_"
+         "seconds,"
          "step_pressure_iterations,step_momentum_iterations,pressure_seconds,pressure_iterations,"
          "pressure_residual,pressure_levels\n";
-  std::printf("%8s %9s %3s %9s %6s %10s %7s %7s %10s %7s %9s\n", "h/r_p", "cells", "thr",
-              "build_s", "steps", "step_s", "p_it", "mom_it", "psolve_s", "p_it", "load");
+  std::printf("%13s %6s %9s %3s %9s %6s %10s %7s %7s %10s %7s %9s\n", "coarse", "h/r_p", "cells",
+              "thr", "build_s", "steps", "step_s", "p_it", "mom_it", "psolve_s", "p_it", "load");
   const Pore pore;
-  for (double h_rp : opt.spacings) {
-    for (int t : threads) {
-      clog::bench::wait_idle_or_warn(opt.wait_idle);
-      omp_set_num_threads(t);
-      auto t0 = Clock::now();
-      fl::GasSolver gas = pore.make(h_rp * kRp);
-      const double construct = seconds_since(t0);
+  for (double h_rp : opt.spacings)
+    for (int t : threads)
+      for (const auto space : coarse_spaces(opt)) {
+        {
+          clog::bench::wait_idle_or_warn(opt.wait_idle);
+          omp_set_num_threads(t);
+          auto t0 = Clock::now();
+          fl::GasSolver gas = pore.make(h_rp * kRp, space);
+          const double construct = seconds_since(t0);
 
-      // The stand-alone pressure solve, on the clean start's divergence.
-      fl::MultigridCG psolver(pressure_operator(gas),
-                              fl::MultigridCG::Settings{.tolerance = kPressureTolerance,
-                                                        .max_iterations = kPressureMaxIterations,
-                                                        .coarse_correction = 1.8});  // as GasSolver's
-      const std::vector<double> rhs = projection_rhs(gas, psolver);
-      std::vector<double> x(rhs.size());
-      std::vector<double> ptimes;
-      fl::SolveReport prep;
-      for (int r = 0; r < opt.pressure_repeats; ++r) {
-        std::fill(x.begin(), x.end(), 0.0);
-        t0 = Clock::now();
-        prep = psolver.solve(rhs, x);
-        ptimes.push_back(seconds_since(t0));
-      }
-      const double psec = clog::bench::median(ptimes);
+          // The stand-alone pressure solve, on the clean start's divergence.
+          fl::MultigridCG psolver(
+              pressure_operator(gas),
+              fl::MultigridCG::Settings{
+                  .tolerance = kPressureTolerance,
+                  .max_iterations = kPressureMaxIterations,
+                  // as GasSolver's
+                  .coarse_correction =
+                      space == fl::MultigridCG::CoarseSpace::aggregation ? 1.8 : 1.0,
+                  .coarse_space = space});
+          const std::vector<double> rhs = projection_rhs(gas, psolver);
+          std::vector<double> x(rhs.size());
+          std::vector<double> ptimes;
+          fl::SolveReport prep;
+          for (int r = 0; r < opt.pressure_repeats; ++r) {
+            std::fill(x.begin(), x.end(), 0.0);
+            t0 = Clock::now();
+            prep = psolver.solve(rhs, x);
+            ptimes.push_back(seconds_since(t0));
+          }
+          const double psec = clog::bench::median(ptimes);
 
-      const auto budget0 = Clock::now();
-      int warmup = 0;  // at least one warm-up step, then stop warming up after half the budget
-      while (warmup < opt.warmup && (warmup == 0 || seconds_since(budget0) < 0.5 * opt.max_seconds)) {
-        gas.step(kDt);
-        ++warmup;
+          const auto budget0 = Clock::now();
+          int warmup = 0;  // at least one warm-up step, then stop warming up after half the budget
+          while (warmup < opt.warmup &&
+                 (warmup == 0 || seconds_since(budget0) < 0.5 * opt.max_seconds)) {
+            gas.step(kDt);
+            ++warmup;
+          }
+          int timed = 0;
+          double total = 0.0, p_it = 0.0, m_it = 0.0;
+          while (timed < opt.steps &&
+                 (timed == 0 || seconds_since(budget0) + total / timed < opt.max_seconds)) {
+            t0 = Clock::now();
+            const fl::GasStepReport rep = gas.step(kDt);
+            total += seconds_since(t0);
+            p_it += rep.pressure.iterations;
+            for (const auto& m : rep.momentum) m_it += m.iterations;
+            ++timed;
+          }
+          const double step_s = total / timed;
+          csv << name(space) << ',' << h_rp << ',' << gas.grid().cell_count() << ',' << t << ','
+              << construct << ',' << warmup << ',' << timed << ',' << step_s << ',' << p_it / timed
+              << ',' << m_it / timed << ',' << psec << ',' << prep.iterations << ','
+              << prep.relative_residual << ',' << psolver.level_count() << '\n';
+          csv.flush();
+          std::printf("%13s %6g %9zu %3d %9.3f %6d %10.4f %7.1f %7.1f %10.4f %7d %9s\n",
+                      name(space), h_rp, gas.grid().cell_count(), t, construct, timed, step_s,
+                      p_it / timed, m_it / timed, psec, prep.iterations,
+                      clog::bench::load_average().c_str());
+          std::fflush(stdout);
+        }
       }
-      int timed = 0;
-      double total = 0.0, p_it = 0.0, m_it = 0.0;
-      while (timed < opt.steps && (timed == 0 || seconds_since(budget0) + total / timed < opt.max_seconds)) {
-        t0 = Clock::now();
-        const fl::GasStepReport rep = gas.step(kDt);
-        total += seconds_since(t0);
-        p_it += rep.pressure.iterations;
-        for (const auto& m : rep.momentum) m_it += m.iterations;
-        ++timed;
-      }
-      const double step_s = total / timed;
-      csv << h_rp << ',' << gas.grid().cell_count() << ',' << t << ',' << construct << ','
-          << warmup << ',' << timed << ',' << step_s << ',' << p_it / timed << ','
-          << m_it / timed << ',' << psec << ',' << prep.iterations << ',' << prep.relative_residual
-          << ',' << psolver.level_count() << '\n';
-      csv.flush();
-      std::printf("%8g %9zu %3d %9.3f %6d %10.4f %7.1f %7.1f %10.4f %7d %9s\n", h_rp,
-                  gas.grid().cell_count(), t, construct, timed, step_s, p_it / timed, m_it / timed,
-                  psec, prep.iterations, clog::bench::load_average().c_str());
-      std::fflush(stdout);
-    }
-  }
   std::printf("wrote %s\n", path.string().c_str());
 }
 
@@ -309,24 +338,28 @@ void steady_pore(const Options& opt) {
   omp_set_num_threads(threads);
   csv << clog::bench::csv_header(std::to_string(threads))
       << ", pore=300x30x40 r_p, solve_steady(1e-8, 400), dt=viscous time\n";
-  csv << "spacing_rp,cells,threads,steps,converged,velocity_change,seconds,pressure_drop_pa\n";
-  std::printf("%8s %9s %6s %4s %11s %9s %12s\n", "h/r_p", "cells", "steps", "conv", "dv", "seconds",
-              "dP_Pa");
+  csv << "coarse_space,spacing_rp,cells,threads,steps,converged,velocity_change,seconds,pressure_"
+         "drop_pa\n";
+  std::printf("%13s %6s %9s %6s %4s %11s %9s %12s\n", "coarse", "h/r_p", "cells", "steps", "conv",
+              "dv", "seconds", "dP_Pa");
   const Pore pore;
-  for (double h_rp : opt.steady_spacings) {
-    clog::bench::wait_idle_or_warn(opt.wait_idle);
-    const auto t0 = Clock::now();
-    fl::GasSolver gas = pore.make(h_rp * kRp);
-    const fl::SteadyReport r = gas.solve_steady(1e-8, 400);
-    const double sec = seconds_since(t0);
-    const double dp = gas.pressure_drop(0);
-    csv << h_rp << ',' << gas.grid().cell_count() << ',' << threads << ',' << r.steps << ','
-        << (r.converged ? 1 : 0) << ',' << r.velocity_change << ',' << sec << ',' << dp << '\n';
-    csv.flush();
-    std::printf("%8g %9zu %6d %4d %11.3e %9.2f %12.5g\n", h_rp, gas.grid().cell_count(), r.steps,
-                r.converged ? 1 : 0, r.velocity_change, sec, dp);
-    std::fflush(stdout);
-  }
+  for (double h_rp : opt.steady_spacings)
+    for (const auto space : coarse_spaces(opt)) {
+      clog::bench::wait_idle_or_warn(opt.wait_idle);
+      const auto t0 = Clock::now();
+      fl::GasSolver gas = pore.make(h_rp * kRp, space);
+      const fl::SteadyReport r = gas.solve_steady(1e-8, 400);
+      const double sec = seconds_since(t0);
+      const double dp = gas.pressure_drop(0);
+      csv << name(space) << ',' << h_rp << ',' << gas.grid().cell_count() << ',' << threads << ','
+          << r.steps << ',' << (r.converged ? 1 : 0) << ',' << r.velocity_change << ',' << sec
+          << ',' << dp << '\n';
+      csv.flush();
+      std::printf("%13s %6g %9zu %6d %4d %11.3e %9.2f %12.5g\n", name(space), h_rp,
+                  gas.grid().cell_count(), r.steps, r.converged ? 1 : 0, r.velocity_change, sec,
+                  dp);
+      std::fflush(stdout);
+    }
   std::printf("wrote %s\n", path.string().c_str());
 }
 

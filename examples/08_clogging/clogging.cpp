@@ -99,6 +99,7 @@ struct Parameters {
   int particle_step_in_collision = 0;         // --particle-step: Δt_p / Δt_c (0: from drag and travel, README)
   double fluid_step_tilde = 0.05;             // --fluid-step: Δt_f in r_f/U0 (0: the gas's Courant limit; README)
   double gas_tolerance = 1e-6;                // --gas-tolerance: relative residual of a gas step's linear solves
+  std::string gas_coarse_space = "interpolating";  // --gas-coarse-space: coarse space of the gas's multigrid
   bool adaptive_collision_step = true;        // --collision-step two-level or adaptive (from the pairs' speeds), or fixed
   bool two_level_substeps = true;             // --collision-step two-level: impacts apart from the settled contacts
   double oscillation_steps = 20.0;            // --oscillation-steps: adaptive sub-steps per contact oscillation period
@@ -150,6 +151,8 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--particle-step", p.particle_step_in_collision, "particle step in collision steps (0: from drag and travel)").range(0, 1e5);
   cli.add("--fluid-step", p.fluid_step_tilde, "fluid step in r_f / U0 (0: the gas's Courant limit)").range(0.0, 1.0);
   cli.add("--gas-tolerance", p.gas_tolerance, "relative residual of each linear solve of a gas step").range(1e-12, 1e-3);
+  cli.add("--gas-coarse-space", p.gas_coarse_space, "coarse space of the gas solves' multigrid")
+      .choices({"aggregation", "interpolating"});
   std::string collision_step = "two-level";
   cli.add("--collision-step", collision_step, "collision sub-steps from the pairs' speeds in two groups or one, or fixed")
       .choices({"two-level", "adaptive", "fixed"});
@@ -206,7 +209,7 @@ std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
                      "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, adaptive = {}, "
-                     "rest = {} U0 {} F_St{}{}{}{}{}{}",
+                     "rest = {} U0 {} F_St{}{}{}{}{}{}{}",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
                      p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
@@ -227,7 +230,10 @@ std::string run_identity(const Parameters& p) {
                          : fmt::format(", coulomb_cache_distance = {} r_p", p.coulomb_cache_distance),
                      // Likewise the drag's reused samples (default since the seventeenth session).
                      p.drag_resample_distance == 1e-3 ? std::string()
-                         : fmt::format(", drag_resample_distance = {} r_p", p.drag_resample_distance));
+                         : fmt::format(", drag_resample_distance = {} r_p", p.drag_resample_distance),
+                     // And the gas solves' coarse space (interpolating since the eighteenth session),
+                     // whose solutions agree to the tolerance.
+                     p.gas_coarse_space == "interpolating" ? std::string() : ", gas_coarse_space = " + p.gas_coarse_space);
 }
 
 int main(int argc, char** argv) try {
@@ -251,7 +257,9 @@ int main(int argc, char** argv) try {
   // steps stop at --gas-tolerance relative residual (benchmarks/README.md: its price in k/k0).
   fluid::GasSolver gas(domain, {.viscosity = par.mu, .density = par.rho_f}, fluid::FlowBoundaries::inlet_outlet_x(par.U0), {fiber.get()},
                        {.spacing = par.grid_spacing_in_rp * rp, .velocity_tolerance = par.gas_tolerance,
-                        .pressure_tolerance = par.gas_tolerance});
+                        .pressure_tolerance = par.gas_tolerance,
+                        .coarse_space = par.gas_coarse_space == "interpolating" ? fluid::MultigridCG::CoarseSpace::interpolating
+                                                                               : fluid::MultigridCG::CoarseSpace::aggregation});
   // The clean flow is uniform along the fiber axis z (as in example 01), so it is solved on a slab
   // two cells thick — a tenth of the cost — copied into every z layer, and polished in 3-D.
   TimerTable gas_timers;

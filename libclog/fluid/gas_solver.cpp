@@ -153,9 +153,14 @@ GasSolver::GasSolver(const Domain& domain, GasProperties gas, FlowBoundaries bou
       obstacles_(domain, std::move(obstacles)),
       settings_(settings),
       stencil_(make_stencils(grid_, boundaries_, obstacles_)),
-      pressure_solver_(pressure_operator(grid_, stencil_, boundaries_),
-                       MultigridCG::Settings{.tolerance = settings.pressure_tolerance, .max_iterations = settings.max_iterations,
-                                             .coarse_correction = 1.8}) {
+      pressure_solver_(
+          pressure_operator(grid_, stencil_, boundaries_),
+          MultigridCG::Settings{
+              .tolerance = settings.pressure_tolerance,
+              .max_iterations = settings.max_iterations,
+              .coarse_correction =
+                  settings.coarse_space == MultigridCG::CoarseSpace::aggregation ? 1.8 : 1.0,
+              .coarse_space = settings.coarse_space}) {
   require_positive("GasSolver", "velocity_tolerance", settings.velocity_tolerance);
   for (int a = 0; a < 3; ++a) require_finite("GasSolver", "body_force", settings.body_force[a]);
   velocity_ = FaceField(grid_);
@@ -331,8 +336,10 @@ GasStepReport GasSolver::step(double dt) {
       rhs_[k][u] = (rho * phi_face_old_[d][f] / dt + implicit_drag) * velocity_[d][f] + explicit_[d][f];
       unknowns_[k][u] = velocity_[d][f];
     });
-    report.momentum[k] = st.solve(alpha_[k], mu, rhs_[k], unknowns_[k], settings_.velocity_tolerance,
-                                  settings_.max_iterations);
+    report.momentum[k] = st.solve(alpha_[k], mu, rhs_[k], unknowns_[k],
+                                  {.tolerance = settings_.velocity_tolerance,
+                                   .max_iterations = settings_.max_iterations,
+                                   .coarse_space = settings_.coarse_space});
     parallel_for_each(st.unknown_count(), [&](std::size_t u) { explicit_[d][st.face(u)] = unknowns_[k][u]; });  // v*
   }
   FaceField& vstar = explicit_;

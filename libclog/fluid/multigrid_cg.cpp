@@ -94,6 +94,121 @@ void restrict_sum(const Index3& nf, const Index3& nc, const std::array<int, 3>& 
   });
 }
 
+/// The grid n seen along axis a as (inner, along, outer): node = u + inner (i + along w).
+struct AxisView {
+  std::size_t inner, along, outer;
+};
+AxisView axis_view(const Index3& n, int a) {
+  const auto n0 = static_cast<std::size_t>(n[0]), n1 = static_cast<std::size_t>(n[1]),
+             n2 = static_cast<std::size_t>(n[2]);
+  if (a == 0) return {1, n0, n1 * n2};
+  if (a == 1) return {n0, n1, n2};
+  return {n0 * n1, n2, 1};
+}
+
+/// The interpolation along x of one row, fine = P_0 coarse (parent and neighbour per index).
+void interpolate_row_x(std::size_t nf0, const int* parent, const int* neighbor,
+                       const double* __restrict pw, const double* __restrict nw,
+                       const double* __restrict coarse, double* __restrict fine) {
+  for (std::size_t i = 0; i < nf0; ++i) {
+    const int q = neighbor[i] >= 0 ? neighbor[i] : parent[i];
+    fine[i] = pw[i] * coarse[parent[i]] + nw[i] * coarse[q];
+  }
+}
+
+/// The restriction along x of one row, coarse = P_0ᵀ fine: coarse node q gathers from fine 2q − 1
+/// (as its neighbour), 2q and 2q + 1 (its children) and 2q + 2 (as its neighbour); the ends of the
+/// row (wrapped, single children) through the general list of sources.
+void restrict_row_x(std::size_t nf0, std::size_t nc0, const int* parent, const int* neighbor,
+                    const std::array<int, 4>* sources, const double* __restrict pw,
+                    const double* __restrict nw, const double* __restrict fine,
+                    double* __restrict coarse) {
+  const auto general = [&](std::size_t q) {
+    double sum = 0.0;
+    for (int i : sources[q]) {
+      if (i < 0) break;
+      const auto ui = static_cast<std::size_t>(i);
+      sum += ((parent[ui] == static_cast<int>(q) ? pw[ui] : 0.0) +
+              (neighbor[ui] == static_cast<int>(q) ? nw[ui] : 0.0)) *
+             fine[ui];
+    }
+    coarse[q] = sum;
+  };
+  const std::size_t interior_end = nf0 >= 4 ? std::min(nc0, (nf0 - 1) / 2) : 0;  // 2q + 2 < nf0
+  if (interior_end < 2) {
+    for (std::size_t q = 0; q < nc0; ++q) general(q);
+    return;
+  }
+  general(0);
+  for (std::size_t q = 1; q < interior_end; ++q)
+    coarse[q] = nw[2 * q - 1] * fine[2 * q - 1] + pw[2 * q] * fine[2 * q] +
+                pw[2 * q + 1] * fine[2 * q + 1] + nw[2 * q + 2] * fine[2 * q + 2];
+  for (std::size_t q = interior_end; q < nc0; ++q) general(q);
+}
+
+/// One pass of linear interpolation along axis a, fine = P_a coarse (multigrid_cg.hpp,
+/// interpolating): along x within each row, along y and z row by row (whole rows of weights,
+/// vectorised). `work`: the level's cell count, which decides the threading of all its passes.
+void interpolate_along(int a, const Index3& nf, const Index3& nc, const std::vector<int>& parent,
+                       const std::vector<int>& neighbor, const double* wp, const double* wn,
+                       const double* coarse, double* fine, std::size_t work) {
+  const AxisView f = axis_view(nf, a), c = axis_view(nc, a);
+  const std::size_t serial = work > kParallelCells ? 0 : std::size_t(-1);
+  if (a == 0) {
+    parallel_for(f.outer, serial, [&](std::size_t w) {
+      interpolate_row_x(f.along, parent.data(), neighbor.data(), wp + f.along * w, wn + f.along * w,
+                        coarse + c.along * w, fine + f.along * w);
+    });
+    return;
+  }
+  parallel_for(f.outer * f.along, serial, [&](std::size_t line) {
+    const std::size_t w = line / f.along, i = line % f.along;
+    const std::size_t p = static_cast<std::size_t>(parent[i]);
+    const std::size_t q = neighbor[i] >= 0 ? static_cast<std::size_t>(neighbor[i]) : p;
+    const std::size_t fo = f.inner * (i + f.along * w);
+    const double* __restrict cp = coarse + c.inner * (p + c.along * w);
+    const double* __restrict cq = coarse + c.inner * (q + c.along * w);
+    const double* __restrict pw = wp + fo;
+    const double* __restrict nw = wn + fo;
+    double* __restrict out = fine + fo;
+    for (std::size_t u = 0; u < f.inner; ++u) out[u] = pw[u] * cp[u] + nw[u] * cq[u];
+  });
+}
+
+/// One pass of the transposed interpolation along axis a, coarse = P_aᵀ fine: each coarse node
+/// gathers from the fine nodes whose parent or neighbour it is (`sources`).
+void restrict_along(int a, const Index3& nf, const Index3& nc, const std::vector<int>& parent,
+                    const std::vector<int>& neighbor,
+                    const std::vector<std::array<int, 4>>& sources, const double* wp,
+                    const double* wn, const double* fine, double* coarse, std::size_t work) {
+  const AxisView f = axis_view(nf, a), c = axis_view(nc, a);
+  const std::size_t serial = work > kParallelCells ? 0 : std::size_t(-1);
+  if (a == 0) {
+    parallel_for(f.outer, serial, [&](std::size_t w) {
+      restrict_row_x(f.along, c.along, parent.data(), neighbor.data(), sources.data(),
+                     wp + f.along * w, wn + f.along * w, fine + f.along * w, coarse + c.along * w);
+    });
+    return;
+  }
+  parallel_for(c.outer * c.along, serial, [&](std::size_t line) {
+    const std::size_t w = line / c.along, q = line % c.along;
+    double* __restrict out = coarse + c.inner * (q + c.along * w);
+    std::fill(out, out + c.inner, 0.0);
+    for (int i : sources[q]) {
+      if (i < 0) break;
+      const auto ui = static_cast<std::size_t>(i);
+      const double as_parent = parent[ui] == static_cast<int>(q) ? 1.0 : 0.0;
+      const double as_neighbor = neighbor[ui] == static_cast<int>(q) ? 1.0 : 0.0;
+      const std::size_t fo = f.inner * (ui + f.along * w);
+      const double* __restrict pw = wp + fo;
+      const double* __restrict nw = wn + fo;
+      const double* __restrict in = fine + fo;
+      for (std::size_t u = 0; u < f.inner; ++u)
+        out[u] += (as_parent * pw[u] + as_neighbor * nw[u]) * in[u];
+    }
+  });
+}
+
 double dot(std::span<const double> a, std::span<const double> b) {
   double s = 0.0;
   const long n = static_cast<long>(a.size());
@@ -131,7 +246,8 @@ MultigridCG::MultigridCG(CellOperator finest, Settings settings) : settings_(set
     if (!(e >= 0.0) || !std::isfinite(e)) throw_out_of_range("MultigridCG", "extra_diagonal", e, "[0, inf)");
     if (e > 0.0) singular_ = false;
   }
-  levels_.push_back({std::move(finest), {}, {}, {}, {}, {}, {}, {}, {}});
+  levels_.emplace_back();
+  levels_.back().op = std::move(finest);
   for (;;) {
     Level& fine = levels_.back();
     const CellOperator& op = fine.op;
@@ -141,8 +257,11 @@ MultigridCG::MultigridCG(CellOperator finest, Settings settings) : settings_(set
       any = any || fine.coarsened[a];
     }
     if (!any || volume(op.cells) <= settings.coarsest_cells) break;
-    // Galerkin coarse operator for piecewise-constant prolongation P: A_c = Pᵀ A P, whose face
-    // couplings and extra diagonal are the sums of the fine ones over each coarse face or node.
+    // Aggregation: the Galerkin operator of piecewise-constant prolongation P, A_c = Pᵀ A P, whose
+    // face couplings and extra diagonal are the sums of the fine ones over each coarse face or
+    // node. Interpolating: the operator rediscretised on the coarse grid, K_c = β A_c / d_c, the
+    // children's sum over the halving m_a of the distance (the children's areas add up to A_c).
+    const bool rediscretise = settings.coarse_space == CoarseSpace::interpolating;
     CellOperator coarse;
     coarse.periodic = op.periodic;
     for (int a = 0; a < 3; ++a) coarse.cells[a] = fine.coarsened[a] ? (op.cells[a] + 1) / 2 : op.cells[a];
@@ -172,11 +291,13 @@ MultigridCG::MultigridCG(CellOperator finest, Settings settings) : settings_(set
               for (int dy = 0; dy < count[1]; ++dy)
                 for (int dx = 0; dx < count[0]; ++dx)
                   sum += op.face_coupling[a][linear(fa, lo[0] + dx, lo[1] + dy, lo[2] + dz)];
-            coarse.face_coupling[a][linear(cfe, i, j, k)] = sum;
+            coarse.face_coupling[a][linear(cfe, i, j, k)] =
+                rediscretise && fine.coarsened[a] ? 0.5 * sum : sum;
           }
     }
     coarse.extra_diagonal.assign(volume(coarse.cells), 0.0);
-    Level next{std::move(coarse), {}, {}, {}, {}, {}, {}, {}, {}};
+    Level next;
+    next.op = std::move(coarse);
     const std::size_t n = volume(next.op.cells);
     next.x.assign(n, 0.0);
     next.b.assign(n, 0.0);
@@ -190,6 +311,90 @@ MultigridCG::MultigridCG(CellOperator finest, Settings settings) : settings_(set
   q_.assign(n0, 0.0);
   fine_work_.assign(n0, 0.0);
   compute_diagonals();
+  if (settings.coarse_space == CoarseSpace::interpolating)
+    for (std::size_t l = 0; l + 1 < levels_.size(); ++l) build_transfer(l);
+}
+
+void MultigridCG::build_transfer(std::size_t l) {
+  // The prolongation is P = P_0 P_1 P_2 (pass a interpolates along axis a from dims[a + 1] to
+  // dims[a]), the restriction Pᵀ = P_2ᵀ P_1ᵀ P_0ᵀ, so the V-cycle stays symmetric. A node of an
+  // intermediate grid is active when one of its children is; the weights depend on activity only,
+  // which set_extra_diagonal keeps.
+  Level& level = levels_[l];
+  Transfer& t = level.transfer;
+  const Index3 nc = levels_[l + 1].op.cells;
+  t.dims[0] = level.op.cells;
+  std::vector<char> active(volume(t.dims[0]));
+  for (std::size_t c = 0; c < active.size(); ++c) active[c] = level.diag[c] > 0.0;
+  std::size_t stage_size = 0;
+  for (int a = 0; a < 3; ++a) {
+    const Index3 fine = t.dims[static_cast<std::size_t>(a)];
+    Index3 coarse = fine;
+    coarse[a] = nc[a];
+    t.dims[static_cast<std::size_t>(a) + 1] = coarse;
+    if (!level.coarsened[a]) continue;
+    const auto sa = static_cast<std::size_t>(a);
+    const int nf = fine[a], ncoarse = coarse[a];
+    const bool periodic = level.op.periodic[a];
+    // Along the axis, fine node i's centre lies a quarter of a coarse cell from its parent's, i/2,
+    // towards the coarse node on its side (i/2 − 1 for even i, i/2 + 1 for odd i): weights 3/4 and
+    // 1/4. A parent with one child (the last of an odd count) has it at its centre: weight 1.
+    t.parent[sa].resize(static_cast<std::size_t>(nf));
+    t.neighbor[sa].resize(static_cast<std::size_t>(nf));
+    for (int i = 0; i < nf; ++i) {
+      const int p = i >> 1;
+      int q = i % 2 == 0 ? p - 1 : p + 1;
+      if (periodic) q = (q + ncoarse) % ncoarse;
+      const bool single = 2 * p + 1 >= nf;
+      if (single || q < 0 || q >= ncoarse || q == p) q = -1;
+      t.parent[sa][static_cast<std::size_t>(i)] = p;
+      t.neighbor[sa][static_cast<std::size_t>(i)] = q;
+    }
+    t.sources[sa].assign(static_cast<std::size_t>(ncoarse), {-1, -1, -1, -1});
+    for (int i = 0; i < nf; ++i)
+      for (int q : {t.parent[sa][static_cast<std::size_t>(i)],
+                    t.neighbor[sa][static_cast<std::size_t>(i)]}) {
+        if (q < 0) continue;
+        auto& s = t.sources[sa][static_cast<std::size_t>(q)];
+        for (int& slot : s)
+          if (slot == i)
+            break;
+          else if (slot < 0) {
+            slot = i;
+            break;
+          }
+      }
+    // Activity of the coarser grid, then the weights of the finer one's nodes.
+    const auto line = [&](const Index3& n, int i, int j, int k) { return linear(n, i, j, k); };
+    std::vector<char> coarse_active(volume(coarse), 0);
+    for (int k = 0; k < fine[2]; ++k)
+      for (int j = 0; j < fine[1]; ++j)
+        for (int i = 0; i < fine[0]; ++i) {
+          if (!active[line(fine, i, j, k)]) continue;
+          Index3 c{i, j, k};
+          c[a] >>= 1;
+          coarse_active[line(coarse, c[0], c[1], c[2])] = 1;
+        }
+    t.parent_weight[sa].assign(volume(fine), 0.0);
+    t.neighbor_weight[sa].assign(volume(fine), 0.0);
+    for (int k = 0; k < fine[2]; ++k)
+      for (int j = 0; j < fine[1]; ++j)
+        for (int i = 0; i < fine[0]; ++i) {
+          const std::size_t f = line(fine, i, j, k);
+          if (!active[f]) continue;
+          Index3 c{i, j, k};
+          const int q = t.neighbor[sa][static_cast<std::size_t>(c[a])];
+          c[a] = q;
+          const double w = q >= 0 && coarse_active[line(coarse, c[0], c[1], c[2])] ? 0.25 : 0.0;
+          t.neighbor_weight[sa][f] = w;
+          t.parent_weight[sa][f] = 1.0 - w;
+        }
+    active = std::move(coarse_active);
+    if (a < 2) stage_size = std::max(stage_size, volume(coarse));
+  }
+  for (auto& s : t.stage) s.assign(stage_size, 0.0);
+  t.first_axis = level.coarsened[0] ? 0 : level.coarsened[1] ? 1 : 2;
+  t.last_axis = level.coarsened[2] ? 2 : level.coarsened[1] ? 1 : 0;
 }
 
 void MultigridCG::set_extra_diagonal(std::span<const double> extra) {
@@ -378,6 +583,57 @@ void MultigridCG::coarse_solve(Level& level, double* x, const double* b) {
   }
 }
 
+void MultigridCG::restrict_residual(std::size_t l, const double* fine, double* coarse,
+                                    bool x_done) {
+  Level& level = levels_[l];
+  if (settings_.coarse_space == CoarseSpace::aggregation) {
+    restrict_sum(level.op.cells, levels_[l + 1].op.cells, level.shift(), fine, coarse);
+    return;
+  }
+  // Pᵀ = P_2ᵀ P_1ᵀ P_0ᵀ: the halved axes in order, through the intermediate grids; with x_done the
+  // pass along x has been made row by row with the residual (v_cycle) into restricted_x(l).
+  Transfer& t = level.transfer;
+  const double* in = x_done ? restricted_x(l, coarse) : fine;
+  int stage = x_done ? 1 : 0;
+  for (int a = x_done ? 1 : 0; a <= t.last_axis; ++a) {
+    if (!level.coarsened[a]) continue;
+    const auto sa = static_cast<std::size_t>(a);
+    double* out = a == t.last_axis ? coarse : t.stage[stage].data();
+    restrict_along(a, t.dims[sa], t.dims[sa + 1], t.parent[sa], t.neighbor[sa], t.sources[sa],
+                   t.parent_weight[sa].data(), t.neighbor_weight[sa].data(), in, out,
+                   volume(t.dims[0]));
+    in = out;
+    stage ^= 1;
+  }
+}
+
+double* MultigridCG::restricted_x(std::size_t l, double* coarse) {
+  Transfer& t = levels_[l].transfer;
+  return t.last_axis == 0 ? coarse : t.stage[0].data();
+}
+
+const double* MultigridCG::interpolate_correction(std::size_t l, const double* coarse, double* fine,
+                                                  bool stop_before_x) {
+  // P = P_0 P_1 P_2: the halved axes in reverse order; with stop_before_x the pass along x is left
+  // to the caller, which gets its input.
+  Level& level = levels_[l];
+  Transfer& t = level.transfer;
+  const double* in = coarse;
+  int stage = 0;
+  for (int a = 2; a >= t.first_axis; --a) {
+    if (!level.coarsened[a]) continue;
+    if (a == 0 && stop_before_x) return in;
+    const auto sa = static_cast<std::size_t>(a);
+    double* out = a == t.first_axis ? fine : t.stage[stage].data();
+    interpolate_along(a, t.dims[sa], t.dims[sa + 1], t.parent[sa], t.neighbor[sa],
+                      t.parent_weight[sa].data(), t.neighbor_weight[sa].data(), in, out,
+                      volume(t.dims[0]));
+    in = out;
+    stage ^= 1;
+  }
+  return in;
+}
+
 void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
   Level& level = levels_[l];
   if (l + 1 == levels_.size()) {
@@ -385,25 +641,49 @@ void MultigridCG::v_cycle(std::size_t l, double* x, const double* b) {
     return;
   }
   smooth(level, x, b, settings_.smoothing_sweeps, /*from_zero=*/true);
-  // Residual, restricted by summation over the children (Pᵀ).
-  double* r = level.r.data();
-  apply_rows(level, x, r, [&](std::size_t first, int count) {
-    for (std::size_t c = first; c < first + static_cast<std::size_t>(count); ++c) r[c] = b[c] - r[c];
-  });
   Level& coarse = levels_[l + 1];
   const Index3& nf = level.op.cells;
   const Index3& nc = coarse.op.cells;
-  const std::array<int, 3> shift = level.shift();
-  restrict_sum(nf, nc, shift, r, coarse.b.data());
+  const auto nf0 = static_cast<std::size_t>(nf[0]), nc0 = static_cast<std::size_t>(nc[0]);
+  const bool interpolating = settings_.coarse_space == CoarseSpace::interpolating;
+  // With the interpolating space and x halved, the transfers' passes along x are made row by row
+  // with the residual and the correction, while the row is in cache.
+  const bool fuse_x = interpolating && level.coarsened[0];
+  const Transfer& t = level.transfer;
+  // Residual, restricted to the coarse level (Pᵀ).
+  double* r = level.r.data();
+  double* rx = fuse_x ? restricted_x(l, coarse.b.data()) : nullptr;
+  apply_rows(level, x, r, [&](std::size_t first, int count) {
+    for (std::size_t c = first; c < first + static_cast<std::size_t>(count); ++c) r[c] = b[c] - r[c];
+    if (fuse_x)
+      restrict_row_x(nf0, nc0, t.parent[0].data(), t.neighbor[0].data(), t.sources[0].data(),
+                     t.parent_weight[0].data() + first, t.neighbor_weight[0].data() + first,
+                     r + first, rx + first / nf0 * nc0);
+  });
+  restrict_residual(l, r, coarse.b.data(), fuse_x);
   v_cycle(l + 1, coarse.x.data(), coarse.b.data());
   // x += (coarse correction) · P x_c on the active nodes, fine rows in parallel.
   const double correction = settings_.coarse_correction;
-  parallel_rows(nf, volume(nf), [&](int j, int k) {
-    const std::size_t row = linear(nf, 0, j, k);
-    const double* coarse_row = coarse.x.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
-    for (int i = 0; i < nf[0]; ++i)
-      if (level.diag[row + i] > 0.0) x[row + i] += correction * coarse_row[i >> shift[0]];
-  });
+  if (interpolating) {
+    const double* cx = interpolate_correction(l, coarse.x.data(), r, fuse_x);
+    parallel_rows(nf, volume(nf), [&](int j, int k) {
+      const std::size_t row = linear(nf, 0, j, k);
+      if (fuse_x)
+        interpolate_row_x(nf0, t.parent[0].data(), t.neighbor[0].data(),
+                          t.parent_weight[0].data() + row, t.neighbor_weight[0].data() + row,
+                          cx + row / nf0 * nc0, r + row);
+      for (std::size_t c = row; c < row + nf0; ++c)
+        if (level.diag[c] > 0.0) x[c] += correction * r[c];
+    });
+  } else {
+    const std::array<int, 3> shift = level.shift();
+    parallel_rows(nf, volume(nf), [&](int j, int k) {
+      const std::size_t row = linear(nf, 0, j, k);
+      const double* coarse_row = coarse.x.data() + linear(nc, 0, j >> shift[1], k >> shift[2]);
+      for (int i = 0; i < nf[0]; ++i)
+        if (level.diag[row + i] > 0.0) x[row + i] += correction * coarse_row[i >> shift[0]];
+    });
+  }
   // Post-smoothing with the same symmetric smoother keeps the cycle symmetric.
   smooth(level, x, b, settings_.smoothing_sweeps, /*from_zero=*/false);
 }

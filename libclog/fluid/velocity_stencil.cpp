@@ -115,13 +115,14 @@ void VelocityStencil::apply_laplacian(std::span<const double> x, std::span<doubl
   }
 }
 
-SolveReport VelocityStencil::solve(std::span<const double> alpha, double viscosity, std::span<const double> b,
-                                   std::span<double> x, double tolerance, int max_iterations) {
+SolveReport VelocityStencil::solve(std::span<const double> alpha, double viscosity,
+                                   std::span<const double> b, std::span<double> x,
+                                   const MultigridCG::Settings& settings) {
   const std::size_t n = face_.size();
   SolveReport report;
   if (n == 0) return report;
   const std::size_t nf = unknown_.size();
-  if (!solver_ || solver_viscosity_ != viscosity) {
+  if (!solver_ || solver_viscosity_ != viscosity || solver_space_ != settings.coarse_space) {
     // μ/h² between neighbouring unknowns, laid out on the faces of the box of this component's nodes.
     CellOperator op;
     op.cells = box_;
@@ -145,9 +146,9 @@ SolveReport VelocityStencil::solve(std::span<const double> alpha, double viscosi
     }
     op.extra_diagonal.assign(nf, 0.0);
     for (std::size_t u = 0; u < n; ++u) op.extra_diagonal[face_[u]] = 1.0;  // placeholder, set below
-    solver_ = std::make_unique<MultigridCG>(std::move(op), MultigridCG::Settings{.tolerance = tolerance,
-                                                                                .max_iterations = max_iterations});
+    solver_ = std::make_unique<MultigridCG>(std::move(op), settings);
     solver_viscosity_ = viscosity;
+    solver_space_ = settings.coarse_space;
     extra_.assign(nf, 0.0);
     b_full_.assign(nf, 0.0);
     x_full_.assign(nf, 0.0);
@@ -161,7 +162,7 @@ SolveReport VelocityStencil::solve(std::span<const double> alpha, double viscosi
     x_full_[face_[u]] = x[u];
   });
   solver_->set_extra_diagonal(extra_);
-  solver_->set_tolerance(tolerance);
+  solver_->set_tolerance(settings.tolerance);
   report = solver_->solve(b_full_, x_full_);
   parallel_for(n, kParallelUnknowns, [&](std::size_t u) { x[u] = x_full_[face_[u]]; });
   return report;

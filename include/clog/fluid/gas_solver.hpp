@@ -37,6 +37,8 @@ struct GasSolverSettings {
   int max_iterations = 5000;            ///< per linear solve
   bool advection = true;                ///< the inertial term ∇·(φ_f ρ v v) (central, explicit)
   Vec3 body_force = Vec3::Zero();       ///< N/m³, e.g. a mean pressure gradient driving a periodic flow
+  /// Coarse space of the multigrid preconditioner of every linear solve (multigrid_cg.hpp).
+  MultigridCG::CoarseSpace coarse_space = MultigridCG::CoarseSpace::interpolating;
 };
 
 /// What one step did: iterations and residuals of the linear solves, and the largest discrete

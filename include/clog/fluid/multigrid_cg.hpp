@@ -2,9 +2,9 @@
 /// @file
 /// Symmetric positive 7-point operators on a box of nodes — the pressure-correction equation
 /// −∇·(β ∇ψ) = r and the implicit viscous equations (α − μ∇²) v = b — solved by conjugate gradients
-/// preconditioned with one geometric-multigrid V-cycle (MGPCG). The hierarchy (Galerkin coarse
-/// operators of piecewise-constant aggregation) is built once and reused for every solve; only its
-/// diagonal is refreshed when α changes.
+/// preconditioned with one geometric-multigrid V-cycle (MGPCG). The hierarchy (its coarse space
+/// chosen by MultigridCG::Settings::coarse_space) is built once and reused for every solve; only
+/// its diagonal is refreshed when α changes.
 
 #include <array>
 #include <span>
@@ -36,6 +36,22 @@ struct CellOperator {
 
 class MultigridCG {
  public:
+  /// How a level's correction reaches the finer level (prolongation P), how its residual reaches
+  /// the coarser one (restriction Pᵀ), and the coarse operator.
+  enum class CoarseSpace {
+    /// Piecewise-constant aggregation of up to 2 × 2 × 2 nodes, with the Galerkin coarse operator
+    /// Pᵀ A P (each coarse face coupling and extra diagonal the sum of the fine ones); it wants
+    /// coarse_correction ≈ 1.8 on Poisson-like operators (below).
+    aggregation,
+    /// Linear interpolation along each halved axis (cell-centred: 3/4 of the parent node, 1/4 of
+    /// the coarse node on the fine node's side; the parent alone where that one is inactive or
+    /// beyond a bounded end), its transpose as restriction, and the operator rediscretised on the
+    /// coarse grid: each face coupling the sum of its children's over the halving along its normal
+    /// (K = β·area/distance), the extra diagonal summed (a volume term). Trottenberg, Oosterlee &
+    /// Schüller, "Multigrid" (2001), §2.8.4 and §5.3 (vertex- and cell-centred transfers).
+    interpolating,
+  };
+
   struct Settings {
     double tolerance = 1e-10;   ///< relative residual at which CG stops
     int max_iterations = 500;
@@ -48,6 +64,7 @@ class MultigridCG {
     /// (1995); measured on the paper's pore: 41 → 19 MG-CG iterations to 1e-10). Operators with a
     /// large extra diagonal (Helmholtz, α ≫ K) aggregate exactly and want 1.
     double coarse_correction = 1.0;
+    CoarseSpace coarse_space = CoarseSpace::aggregation;
   };
 
   /// Builds the multigrid hierarchy. clog::Error if a coupling is negative or not finite.
@@ -70,8 +87,23 @@ class MultigridCG {
   const Index3& level_cells(int level) const { return levels_[static_cast<std::size_t>(level)].op.cells; }
 
  private:
+  /// The interpolating transfer between a level and the next, as one-dimensional passes along the
+  /// halved axes a = 0, 1, 2: pass a maps grid dims[a] to dims[a + 1] (axis a halved).
+  struct Transfer {
+    std::array<Index3, 4> dims{};
+    /// Per node of dims[a]: weights on its parent and on its other coarse neighbour along a
+    /// (both 0 on an inactive node), and per index along a the parent and that neighbour.
+    std::array<std::vector<double>, 3> parent_weight, neighbor_weight;
+    std::array<std::vector<int>, 3> parent, neighbor;
+    /// Per coarse index along a: the fine indices whose parent or neighbour it is (at most 4).
+    std::array<std::vector<std::array<int, 4>>, 3> sources;
+    std::vector<double> stage[2];       // intermediate grids
+    int first_axis = 0, last_axis = 2;  // the first and last halved axes
+  };
+
   struct Level {
     CellOperator op;
+    Transfer transfer;                  // to the next level (interpolating coarse space)
     std::vector<double> diag;           // 0 marks an inactive cell
     std::vector<double> x, b, r;        // work vectors of this level (coarse levels)
     std::vector<double> cg_z, cg_p, cg_q;  // CG vectors of the coarsest level
@@ -80,6 +112,11 @@ class MultigridCG {
     std::array<int, 3> shift() const { return {coarsened[0] ? 1 : 0, coarsened[1] ? 1 : 0, coarsened[2] ? 1 : 0}; }
   };
   void compute_diagonals();
+  void build_transfer(std::size_t l);
+  void restrict_residual(std::size_t l, const double* fine, double* coarse, bool x_done);
+  double* restricted_x(std::size_t l, double* coarse);
+  const double* interpolate_correction(std::size_t l, const double* coarse, double* fine,
+                                       bool stop_before_x);
   static void apply(const Level& level, const double* x, double* y);
   template <class FinishRow>
   static void apply_rows(const Level& level, const double* x, double* y, FinishRow&& finish_row);

@@ -60,9 +60,11 @@ class VelocityStencil {
   std::size_t cut_count() const { return cut_count_; }
 
   /// Solves (α + μ(−∇²_h)) u = b + μ g for the unknowns, where g holds the known boundary values'
-  /// contribution; `u` (one value per unknown) holds the initial guess.
+  /// contribution; `u` (one value per unknown) holds the initial guess. The solver (its tolerance,
+  /// iteration limit and coarse space from `settings`) is built at the first solve and again when
+  /// the viscosity or the coarse space changes.
   SolveReport solve(std::span<const double> alpha, double viscosity, std::span<const double> b,
-                    std::span<double> u, double tolerance, int max_iterations);
+                    std::span<double> u, const MultigridCG::Settings& settings);
   /// y = (−∇²_h) x on the unknowns (boundary values excluded).
   void apply_laplacian(std::span<const double> x, std::span<double> y) const;
 
@@ -80,6 +82,7 @@ class VelocityStencil {
   std::array<bool, 3> periodic_{};
   std::unique_ptr<MultigridCG> solver_;  // built at the first solve, for its viscosity
   double solver_viscosity_ = 0.0;
+  MultigridCG::CoarseSpace solver_space_{};
   std::vector<double> extra_, b_full_, x_full_;
 };
 
