@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Smoke test of clog_frozen_capture, run by ctest (examples/01_frozen_capture/CMakeLists.txt): a
 # run to t~ = 2, and a run to t~ = 1 restarted from its checkpoint to t~ = 2 in its own folder,
-# must give the same series and the same final checkpoint, byte for byte (about 20 s).
+# must give the same series and the same final checkpoint, byte for byte (a second; on the coarsest
+# grid, 5 r_p, whose steady gas takes a tenth of the time of the default's: under the sanitizers
+# the gas solves at 2 r_p made this test 155 s, the last to finish in CI).
 #   bash smoke_test.sh <path to clog_frozen_capture> <scratch dir>
 set -euo pipefail
 exe=$1
 dir=$2
 rm -rf "$dir" && mkdir -p "$dir"
 # The output interval is t_end / frames: one frame per unit of t~ in every run.
-common=(--quiet --grid-spacing 2 --seed 3)
+common=(--quiet --grid-spacing 5 --seed 3)
 "$exe" "${common[@]}" --t-end 2 --frames 2 --output "$dir/straight" > "$dir/straight.log" 2>&1
 "$exe" "${common[@]}" --t-end 1 --frames 1 --output "$dir/restarted" > "$dir/first.log" 2>&1
 "$exe" "${common[@]}" --t-end 2 --frames 2 --output "$dir/restarted" --restart "$dir/restarted/final.ckpt" \
