@@ -1,5 +1,6 @@
 #include "clog/fluid/multigrid_cg.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numeric>
@@ -352,40 +353,32 @@ void MultigridCG::build_transfer(std::size_t l) {
     }
     t.sources[sa].assign(static_cast<std::size_t>(ncoarse), {-1, -1, -1, -1});
     for (int i = 0; i < nf; ++i)
-      for (int q : {t.parent[sa][static_cast<std::size_t>(i)],
-                    t.neighbor[sa][static_cast<std::size_t>(i)]}) {
+      for (int q : {t.parent[sa][static_cast<std::size_t>(i)], t.neighbor[sa][static_cast<std::size_t>(i)]}) {
         if (q < 0) continue;
         auto& s = t.sources[sa][static_cast<std::size_t>(q)];
-        for (int& slot : s)
-          if (slot == i)
-            break;
-          else if (slot < 0) {
-            slot = i;
-            break;
-          }
+        if (std::find(s.begin(), s.end(), i) == s.end()) *std::find(s.begin(), s.end(), -1) = i;
       }
     // Activity of the coarser grid, then the weights of the finer one's nodes.
-    const auto line = [&](const Index3& n, int i, int j, int k) { return linear(n, i, j, k); };
     std::vector<char> coarse_active(volume(coarse), 0);
     for (int k = 0; k < fine[2]; ++k)
       for (int j = 0; j < fine[1]; ++j)
         for (int i = 0; i < fine[0]; ++i) {
-          if (!active[line(fine, i, j, k)]) continue;
+          if (!active[linear(fine, i, j, k)]) continue;
           Index3 c{i, j, k};
           c[a] >>= 1;
-          coarse_active[line(coarse, c[0], c[1], c[2])] = 1;
+          coarse_active[linear(coarse, c[0], c[1], c[2])] = 1;
         }
     t.parent_weight[sa].assign(volume(fine), 0.0);
     t.neighbor_weight[sa].assign(volume(fine), 0.0);
     for (int k = 0; k < fine[2]; ++k)
       for (int j = 0; j < fine[1]; ++j)
         for (int i = 0; i < fine[0]; ++i) {
-          const std::size_t f = line(fine, i, j, k);
+          const std::size_t f = linear(fine, i, j, k);
           if (!active[f]) continue;
           Index3 c{i, j, k};
           const int q = t.neighbor[sa][static_cast<std::size_t>(c[a])];
           c[a] = q;
-          const double w = q >= 0 && coarse_active[line(coarse, c[0], c[1], c[2])] ? 0.25 : 0.0;
+          const double w = q >= 0 && coarse_active[linear(coarse, c[0], c[1], c[2])] ? 0.25 : 0.0;
           t.neighbor_weight[sa][f] = w;
           t.parent_weight[sa][f] = 1.0 - w;
         }
