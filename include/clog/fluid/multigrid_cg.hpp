@@ -47,8 +47,10 @@ class MultigridCG {
     /// the coarse node on the fine node's side; the parent alone where that one is inactive or
     /// beyond a bounded end), its transpose as restriction, and the operator rediscretised on the
     /// coarse grid: each face coupling the sum of its children's over the halving along its normal
-    /// (K = β·area/distance), the extra diagonal summed (a volume term). Trottenberg, Oosterlee &
-    /// Schüller, "Multigrid" (2001), §2.8.4 and §5.3 (vertex- and cell-centred transfers).
+    /// (K = β·area/distance), the extra diagonal summed (a volume term). Cell-centred transfers
+    /// of this kind: Wesseling, "An Introduction to Multigrid Methods" (1992), chapter 5; the
+    /// orders of P and R sum to 4 > 2, which a second-order operator needs, where aggregation's
+    /// sum to 2 (hence its over-correction).
     interpolating,
   };
 
