@@ -231,65 +231,63 @@ void pore_steps(const Options& opt) {
   for (double h_rp : opt.spacings)
     for (int t : threads)
       for (const auto space : coarse_spaces(opt)) {
-        {
-          clog::bench::wait_idle_or_warn(opt.wait_idle);
-          omp_set_num_threads(t);
-          auto t0 = Clock::now();
-          fl::GasSolver gas = pore.make(h_rp * kRp, space);
-          const double construct = seconds_since(t0);
+        clog::bench::wait_idle_or_warn(opt.wait_idle);
+        omp_set_num_threads(t);
+        auto t0 = Clock::now();
+        fl::GasSolver gas = pore.make(h_rp * kRp, space);
+        const double construct = seconds_since(t0);
 
-          // The stand-alone pressure solve, on the clean start's divergence.
-          fl::MultigridCG psolver(
-              pressure_operator(gas),
-              fl::MultigridCG::Settings{
-                  .tolerance = kPressureTolerance,
-                  .max_iterations = kPressureMaxIterations,
-                  // as GasSolver's
-                  .coarse_correction =
-                      space == fl::MultigridCG::CoarseSpace::aggregation ? 1.8 : 1.0,
-                  .coarse_space = space});
-          const std::vector<double> rhs = projection_rhs(gas, psolver);
-          std::vector<double> x(rhs.size());
-          std::vector<double> ptimes;
-          fl::SolveReport prep;
-          for (int r = 0; r < opt.pressure_repeats; ++r) {
-            std::fill(x.begin(), x.end(), 0.0);
-            t0 = Clock::now();
-            prep = psolver.solve(rhs, x);
-            ptimes.push_back(seconds_since(t0));
-          }
-          const double psec = clog::bench::median(ptimes);
-
-          const auto budget0 = Clock::now();
-          int warmup = 0;  // at least one warm-up step, then stop warming up after half the budget
-          while (warmup < opt.warmup &&
-                 (warmup == 0 || seconds_since(budget0) < 0.5 * opt.max_seconds)) {
-            gas.step(kDt);
-            ++warmup;
-          }
-          int timed = 0;
-          double total = 0.0, p_it = 0.0, m_it = 0.0;
-          while (timed < opt.steps &&
-                 (timed == 0 || seconds_since(budget0) + total / timed < opt.max_seconds)) {
-            t0 = Clock::now();
-            const fl::GasStepReport rep = gas.step(kDt);
-            total += seconds_since(t0);
-            p_it += rep.pressure.iterations;
-            for (const auto& m : rep.momentum) m_it += m.iterations;
-            ++timed;
-          }
-          const double step_s = total / timed;
-          csv << name(space) << ',' << h_rp << ',' << gas.grid().cell_count() << ',' << t << ','
-              << construct << ',' << warmup << ',' << timed << ',' << step_s << ',' << p_it / timed
-              << ',' << m_it / timed << ',' << psec << ',' << prep.iterations << ','
-              << prep.relative_residual << ',' << psolver.level_count() << '\n';
-          csv.flush();
-          std::printf("%13s %6g %9zu %3d %9.3f %6d %10.4f %7.1f %7.1f %10.4f %7d %9s\n",
-                      name(space), h_rp, gas.grid().cell_count(), t, construct, timed, step_s,
-                      p_it / timed, m_it / timed, psec, prep.iterations,
-                      clog::bench::load_average().c_str());
-          std::fflush(stdout);
+        // The stand-alone pressure solve, on the clean start's divergence.
+        fl::MultigridCG psolver(
+            pressure_operator(gas),
+            fl::MultigridCG::Settings{
+                .tolerance = kPressureTolerance,
+                .max_iterations = kPressureMaxIterations,
+                // as GasSolver's
+                .coarse_correction =
+                    space == fl::MultigridCG::CoarseSpace::aggregation ? 1.8 : 1.0,
+                .coarse_space = space});
+        const std::vector<double> rhs = projection_rhs(gas, psolver);
+        std::vector<double> x(rhs.size());
+        std::vector<double> ptimes;
+        fl::SolveReport prep;
+        for (int r = 0; r < opt.pressure_repeats; ++r) {
+          std::fill(x.begin(), x.end(), 0.0);
+          t0 = Clock::now();
+          prep = psolver.solve(rhs, x);
+          ptimes.push_back(seconds_since(t0));
         }
+        const double psec = clog::bench::median(ptimes);
+
+        const auto budget0 = Clock::now();
+        int warmup = 0;  // at least one warm-up step, then stop warming up after half the budget
+        while (warmup < opt.warmup &&
+               (warmup == 0 || seconds_since(budget0) < 0.5 * opt.max_seconds)) {
+          gas.step(kDt);
+          ++warmup;
+        }
+        int timed = 0;
+        double total = 0.0, p_it = 0.0, m_it = 0.0;
+        while (timed < opt.steps &&
+               (timed == 0 || seconds_since(budget0) + total / timed < opt.max_seconds)) {
+          t0 = Clock::now();
+          const fl::GasStepReport rep = gas.step(kDt);
+          total += seconds_since(t0);
+          p_it += rep.pressure.iterations;
+          for (const auto& m : rep.momentum) m_it += m.iterations;
+          ++timed;
+        }
+        const double step_s = total / timed;
+        csv << name(space) << ',' << h_rp << ',' << gas.grid().cell_count() << ',' << t << ','
+            << construct << ',' << warmup << ',' << timed << ',' << step_s << ',' << p_it / timed
+            << ',' << m_it / timed << ',' << psec << ',' << prep.iterations << ','
+            << prep.relative_residual << ',' << psolver.level_count() << '\n';
+        csv.flush();
+        std::printf("%13s %6g %9zu %3d %9.3f %6d %10.4f %7.1f %7.1f %10.4f %7d %9s\n",
+                    name(space), h_rp, gas.grid().cell_count(), t, construct, timed, step_s,
+                    p_it / timed, m_it / timed, psec, prep.iterations,
+                    clog::bench::load_average().c_str());
+        std::fflush(stdout);
       }
   std::printf("wrote %s\n", path.string().c_str());
 }
