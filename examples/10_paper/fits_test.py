@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """fits.py recovers known parameters from synthetic data, and its errors are honest; and the
-clogging criterion applied afterwards to a series (kappa_series.clogs_within) on a synthetic one.
+clogging criterion applied afterwards to a series (kappa_series.clogs_within) and the deposit's
+losses (structures.deposit_losses), each on a synthetic one.
 
 For each fit: the paper's parameters, Gaussian noise of a known sigma (fixed seeds), a fit with that
 sigma; then one realization lies within 3 sigma of the truth, the pulls (fitted - true)/error over
@@ -130,6 +131,15 @@ for window, expected in ((10.0, True), (13.0, True), (13.5, False)):
           f"N* constant after the row at t~ = 2.5 until 15.5: expected {expected}")
 check("no clog without a passage", not kappa_series.clogs_within([dict(r, passed_constriction=0) for r in series], 1.0),
       "N* = 0 for 15.5 t~")
+
+# The deposit's losses along a series (structures.deposit_losses): a count that grows to 500,
+# falls to 150 over three rows, regrows to 700 with a dip of 60 (not a loss: <= 100), and falls
+# again to 400; the second loss is measured from the regrown peak.
+import structures  # noqa: E402
+counts = [0, 200, 500, 400, 250, 150, 300, 640, 580, 700, 650, 400]
+losses = structures.deposit_losses([0.5 * i for i in range(len(counts))], counts)
+check("deposit losses along a series", losses == [(1.0, 500, 2.5, 150), (4.5, 700, 5.5, 400)],
+      f"{losses}: expected 500 at 1.0 -> 150 at 2.5 and 700 at 4.5 -> 400 at 5.5")
 
 print(f"{len(failures)} of the checks failed" if failures else "all checks passed",
       f"({time.perf_counter() - start:.1f} s)")

@@ -392,4 +392,50 @@ def voronoi_plot(out, quick, plt):
                                        "mean_phi_local_inside", "particles", "mean_phi_local"],
               seed_rows, "Fig. 8: each seed's deposit at each N_dep, its mean phi_L inside the deposit and over every "
                          "deposited particle (finite cells)")
+    write_deposit_losses(out, quick)
     print(f"fig8: wrote fig8.png/csv in {out}")
+
+
+LOSS = 100  # a loss: N_dep falls this far below its largest value so far
+
+
+def deposit_losses(times, counts):
+    """The deposit's losses along a run's series: (t~ and N_dep of the peak, t~ and N_dep of the
+    trough) each time N_dep falls more than LOSS below its largest value since the last loss; the
+    trough is where the count stops falling."""
+    losses, peak, peak_time, i = [], 0, 0.0, 0
+    while i < len(counts):
+        if counts[i] > peak:
+            peak, peak_time = counts[i], times[i]
+        if peak - counts[i] > LOSS:
+            j = i
+            while j + 1 < len(counts) and counts[j + 1] <= counts[j]:
+                j += 1
+            losses.append((peak_time, peak, times[j], counts[j]))
+            peak, peak_time, i = counts[j], times[j], j
+        i += 1
+    return losses
+
+
+def write_deposit_losses(out, quick):
+    """structure_losses.csv: for each finished Fig. 8 run, its largest N_dep, every loss of more
+    than LOSS particles (the cake parting from the fiber) and its end, from its series (every 0.5 t~)."""
+    rows = []
+    for ad, k, seed in fig8_cases(quick):
+        folder = Path(out) / "runs" / structure_run("fig8", ad, k, quick, seed).run_id
+        if not (folder / "summary.json").exists():
+            continue
+        with open(folder / "series.csv") as f:
+            series = list(csv.DictReader(line for line in f if not line.startswith("#")))
+        times = [float(r["time_tilde"]) for r in series]
+        counts = [int(r["deposited"]) for r in series]
+        top = max(range(len(counts)), key=counts.__getitem__)
+        losses = deposit_losses(times, counts)
+        rows.append([f"{ad:g}", f"{k:g}", seed, counts[top], f"{times[top]:.1f}", len(losses),
+                     "; ".join(f"{a} at {ta:.1f} -> {b} at {tb:.1f}" for ta, a, tb, b in losses),
+                     counts[-1], f"{times[-1]:.1f}", f"{float(series[-1]['k_over_k0']):.3f}"])
+    write_csv(Path(out) / "structure_losses.csv",
+              ["adhesion", "kappa_q", "seed", "largest_n_dep", "at_t_tilde", "losses", "each_loss", "end_n_dep",
+               "end_t_tilde", "end_k_over_k0"], rows,
+              f"The Fig. 8 structure runs' deposits: the largest N_dep, each fall of more than {LOSS} below the "
+              "largest so far (peak -> trough, t~), and the end (N_dep, t~, k/k0); from each run's series")
