@@ -361,7 +361,7 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     const std::size_t last = set->pairs == PairGroup::fine ? fine_pairs_ : member_pairs_.size();
     const std::size_t pairs = last - first;
     with_normal_model(laws.normal, [&](auto model) {
-      accumulate(thread_count(pairs, parallel_pair_threshold), false, set->members,
+      accumulate(thread_count(pairs, parallel_pair_threshold), false, set->receivers(),
                  [&](int t, int nthreads, Vec3* force, Vec3* torque) {
                    std::size_t contacts = 0;
                    ContactBatch batch;

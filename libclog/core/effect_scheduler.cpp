@@ -12,7 +12,7 @@ namespace clog {
 
 namespace {
 
-// Index of the first non-finite entry (of those in `only`, when not null), or v.size().
+// Index of the first non-finite entry (of those `only` writes, when not null), or v.size().
 std::size_t first_non_finite(std::span<const Vec3> v, const CollisionSet* only) {
   const std::size_t n = v.size();
   if (n == 0) return n;  // no such field (torque)
@@ -20,11 +20,16 @@ std::size_t first_non_finite(std::span<const Vec3> v, const CollisionSet* only) 
   if (only == nullptr) {
     for (std::size_t i = 0; i < n; ++i) bad |= !std::isfinite(v[i][0] + v[i][1] + v[i][2]);
   } else {
-    for (std::uint32_t i : only->members) bad |= !std::isfinite(v[i][0] + v[i][1] + v[i][2]);
+    for (std::uint32_t i : only->receivers()) bad |= !std::isfinite(v[i][0] + v[i][1] + v[i][2]);
   }
   if (!bad) return n;  // the common case is one branch-free pass
+  if (only != nullptr) {
+    for (std::uint32_t i : only->receivers())
+      if (!v[i].allFinite()) return i;
+    return n;
+  }
   for (std::size_t i = 0; i < n; ++i)
-    if ((only == nullptr || only->member[i]) && !v[i].allFinite()) return i;
+    if (!v[i].allFinite()) return i;
   return n;
 }
 

@@ -57,7 +57,7 @@ void Simulation::compute_fast_forces(const CollisionSet& set, double t, std::uin
 
 void Simulation::compute_fast_forces(const CollisionSet& set, double t, std::uint64_t step, double dt,
                                      ForceSink sink) {
-  for (std::uint32_t i : set.members) sink.force[i] = sink.torque[i] = Vec3::Zero();
+  for (std::uint32_t i : set.receivers()) sink.force[i] = sink.torque[i] = Vec3::Zero();
   if (set.members.empty()) return;
   const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, t, dt, step, &set};
   const bool torque = particles_.has(OptionalField::torque);
@@ -239,14 +239,15 @@ void Simulation::kick_free(double h) {
 }
 
 void Simulation::kick_colliding(double h) {
-  kick_members(h, particles_.collision_force(), particles_.collision_torque(), true);
+  kick_members(h, particles_.collision_force(), particles_.collision_torque(), true, members_);
 }
 
-void Simulation::drift_members(double h) {
-  parallel_for(members_.size(), parallel_members, [&](std::size_t s) { drift_one(particles_, domain_, members_[s], h); });
+void Simulation::drift_members(double h, std::span<const std::uint32_t> who) {
+  parallel_for(who.size(), parallel_members, [&](std::size_t s) { drift_one(particles_, domain_, who[s], h); });
 }
 
-void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<const Vec3> Mc, bool held) {
+void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<const Vec3> Mc, bool held,
+                              std::span<const std::uint32_t> who) {
   auto v = particles_.velocity();
   auto w = particles_.angular_velocity();
   const auto m = particles_.mass();
@@ -254,8 +255,8 @@ void Simulation::kick_members(double h, std::span<const Vec3> Fc, std::span<cons
   const auto F = particles_.force();
   const auto M = particles_.torque();
   const bool torque = particles_.has(OptionalField::torque);
-  parallel_for(members_.size(), parallel_members, [&](std::size_t s) {
-    const std::uint32_t i = members_[s];
+  parallel_for(who.size(), parallel_members, [&](std::size_t s) {
+    const std::uint32_t i = who[s];
     v[i] += (h / m[i]) * (held ? Vec3(Fc[i] + F[i]) : Fc[i]);
     if (torque) w[i] += (h / I[i]) * (held ? Vec3(Mc[i] + M[i]) : Mc[i]);
   });
@@ -305,7 +306,7 @@ void Simulation::substep_one_level(double dt, int substeps, const CollisionSet& 
     {
       ScopedTimer timer(timers_, timer_integrate_);
       kick_colliding(s == 0 ? 0.5 * dc : dc);
-      drift_members(dc);
+      drift_members(dc, members_);
     }
     compute_fast_forces(set, time_ + (s + 1) * dc, step_ + 1, dc);
   }
@@ -318,13 +319,35 @@ void Simulation::substep_one_level(double dt, int substeps, const CollisionSet& 
   stats_.coarse_substeps += std::uint64_t(substeps);
 }
 
+void Simulation::split_fine_zone() {
+  in_fine_zone_.assign(particles_.size(), 0);
+  for (std::uint32_t i : members_) in_fine_zone_[i] = fine_[i] || !neighbors_;
+  if (neighbors_) {
+    const auto offsets = neighbors_->offsets();
+    const auto neighbors = neighbors_->neighbors();
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const std::uint32_t j = neighbors[k];
+        if (fine_[i] && member_[j]) in_fine_zone_[j] = 1;
+        if (fine_[j] && member_[i]) in_fine_zone_[i] = 1;
+      }
+  }
+  fine_zone_.clear();
+  coarse_only_.clear();
+  for (std::uint32_t i : members_) (in_fine_zone_[i] ? fine_zone_ : coarse_only_).push_back(i);
+}
+
 void Simulation::substep_two_levels(double dt, const SubstepPlan& plan) {
   const int m = plan.coarse, n = plan.fine_per_coarse;
   const double H = dt / m, h = H / n;
   const std::size_t count = particles_.size();
   fine_.assign(count, 0);
   for (std::uint32_t i : members_) fine_[i] = need_[i] < H;
-  const CollisionSet fine{members_, member_, member_version_ + 2, fine_, PairGroup::fine};
+  split_fine_zone();
+  // The fine pairs move the fine zone only: the other members' velocities are constant between
+  // the coarse half-kicks, so they drift H at once rather than n times h (the same to round-off).
+  const CollisionSet fine{members_, member_, member_version_ + 2, fine_, PairGroup::fine, fine_zone_};
+  const CollisionSet fine_all{members_, member_, member_version_ + 2, fine_, PairGroup::fine};
   const CollisionSet coarse{members_, member_, member_version_ + 2, fine_, PairGroup::coarse};
   // Zero-filled: Eigen leaves a new Vec3 uninitialised, and the effects' finiteness check reads
   // the whole sink, members or not (garbage there stopped a restarted run as "non-finite torque").
@@ -333,29 +356,31 @@ void Simulation::substep_two_levels(double dt, const SubstepPlan& plan) {
   const ForceSink coarse_sink{coarse_force_, coarse_torque_};
   const auto Ff = particles_.collision_force();
   const auto Mf = particles_.collision_torque();
-  // The contact forces at the step's start, split by group (dt = 0: no history advances).
-  compute_fast_forces(fine, time_, step_, 0.0);
+  // The contact forces at the step's start, split by group (dt = 0: no history advances); the
+  // fine one over every member, so that those outside the fine zone hold a zero fine force.
+  compute_fast_forces(fine_all, time_, step_, 0.0);
   compute_fast_forces(coarse, time_, step_, 0.0, coarse_sink);
   for (int c = 0; c < m; ++c) {
     {
       ScopedTimer timer(timers_, timer_integrate_);
-      kick_members(0.5 * H, coarse_force_, coarse_torque_, true);  // the coarse pairs and the held slow forces
+      kick_members(0.5 * H, coarse_force_, coarse_torque_, true, members_);  // the coarse pairs and the held slow forces
     }
     for (int f = 0; f < n; ++f) {  // the fine half-kicks fused as in substep_one_level
       {
         ScopedTimer timer(timers_, timer_integrate_);
-        kick_members(f == 0 ? 0.5 * h : h, Ff, Mf, false);
-        drift_members(h);
+        kick_members(f == 0 ? 0.5 * h : h, Ff, Mf, false, fine_zone_);
+        drift_members(h, fine_zone_);
       }
       compute_fast_forces(fine, time_ + (c * n + f + 1) * h, step_ + 1, h);
     }
     {
       ScopedTimer timer(timers_, timer_integrate_);
-      kick_members(0.5 * h, Ff, Mf, false);
+      kick_members(0.5 * h, Ff, Mf, false, fine_zone_);
+      drift_members(H, coarse_only_);
     }
     compute_fast_forces(coarse, time_ + (c + 1) * H, step_ + 1, H, coarse_sink);
     ScopedTimer timer(timers_, timer_integrate_);
-    kick_members(0.5 * H, coarse_force_, coarse_torque_, true);
+    kick_members(0.5 * H, coarse_force_, coarse_torque_, true, members_);
   }
   // The whole contact force, for the rest test and the next step's first half-kick.
   auto Fc = particles_.collision_force();

@@ -37,6 +37,13 @@ struct CollisionSet {
   std::uint64_t version = 0;               ///< changes whenever the members or the fine group change
   std::span<const std::uint8_t> fine = {}; ///< per particle: 1 if in the fine group (empty: none)
   PairGroup pairs = PairGroup::all;        ///< which pairs this evaluation covers
+  /// The members this evaluation may add forces to, ascending (empty: every member): under two
+  /// levels the fine group and the members it shares a neighbour-list pair with, since a
+  /// collision-rate effect acts through the list's pairs and the walls. Only these entries of the
+  /// sink are zeroed, written and checked.
+  std::span<const std::uint32_t> targets = {};
+
+  std::span<const std::uint32_t> receivers() const { return targets.empty() ? members : targets; }
 };
 
 /// What an effect may read while it evaluates (read-only scene state of the current step).

@@ -145,8 +145,12 @@ class Simulation {
   // v += h F / m (and ω += h M / I) on the colliding particles, from a collision-force buffer,
   // plus the held slow forces when `held`; in parallel from 1 024 members (fused with the drift it
   // was slower on the scene, benchmarks/README.md).
-  void kick_members(double h, std::span<const Vec3> force, std::span<const Vec3> torque, bool held);
-  void drift_members(double h);  // the colliding particles' drift over h
+  void kick_members(double h, std::span<const Vec3> force, std::span<const Vec3> torque, bool held,
+                    std::span<const std::uint32_t> who);
+  void drift_members(double h, std::span<const std::uint32_t> who);  // their drift over h
+  // Two levels: fine_zone_ (the fine group and the members sharing a neighbour-list pair with
+  // it, the only ones the fine pairs move) and coarse_only_ (the other members), from fine_.
+  void split_fine_zone();
   // Multi-rate: the sub-steps of this particle step from the members' needs (the file comment of
   // multi_rate.hpp, "Sub-step" and "Two levels"); marks fine_ when it splits into two levels.
   struct SubstepPlan {
@@ -193,6 +197,8 @@ class Simulation {
   std::uint64_t member_version_ = 0;  // + 0: the members, + 1: those that joined, + 2: the two levels
   std::vector<double> need_;          // per particle: the sub-step it needs (members only)
   std::vector<std::uint8_t> fine_;    // per particle: in the fine group of a two-level step
+  std::vector<std::uint8_t> in_fine_zone_;              // per particle, split_fine_zone
+  std::vector<std::uint32_t> fine_zone_, coarse_only_;  // members, ascending
   std::vector<Vec3> coarse_force_, coarse_torque_;  // two levels: the coarse pairs' contact forces
   MultiRateStats stats_;
   std::size_t timer_classify_ = 0;
