@@ -29,8 +29,6 @@ constexpr std::size_t parallel_threshold = 4096;       // particles
 // slots two threads gain (the clogging scene's sets of 500 … 5 000 slots; 4096 before, where its
 // contact stage did not scale: 1.5× faster on two threads at t~ = 120 since)
 constexpr std::size_t parallel_pair_threshold = 512;
-// members whose per-thread sums are added in parallel (a few ns each against ~1 µs for a region)
-constexpr std::size_t parallel_targets = 1024;
 constexpr double infinite = std::numeric_limits<double>::infinity();
 constexpr std::uint64_t max_walls = 64;
 }  // namespace
@@ -308,48 +306,6 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     batch.clear();
   };
 
-  // Runs body(t, nthreads, force, torque) → contacts on nthreads threads: with one, straight into
-  // the sink; otherwise each into its own buffers, which are then added into the sink. Only the
-  // entries of `targets` are zeroed and added (all particles when `every` is set): Newton's third
-  // law holds pair by pair, and a collision set's sum costs its members only.
-  auto accumulate = [&](int nthreads, bool every, std::span<const std::uint32_t> targets, auto&& body) {
-    if (nthreads > 1) {
-      thread_force_.resize(nthreads);
-      thread_torque_.resize(nthreads);
-    }
-    thread_contacts_.assign(nthreads, 0);
-    parallel_region(nthreads, [&](int t, int) {
-      Vec3* force = sink.force.data();
-      Vec3* torque = sink.torque.data();
-      if (nthreads > 1) {
-        std::vector<Vec3>&tf = thread_force_[t], &tt = thread_torque_[t];
-        if (every) {
-          tf.assign(n, Vec3::Zero());
-          tt.assign(n, Vec3::Zero());
-        } else {
-          tf.resize(n);
-          tt.resize(n);
-          for (std::uint32_t i : targets) tf[i] = tt[i] = Vec3::Zero();
-        }
-        force = tf.data();
-        torque = tt.data();
-      }
-      thread_contacts_[t] = body(t, nthreads, force, torque);
-    });
-    if (nthreads > 1) {
-      auto add = [&](std::size_t i) {
-        for (int t = 0; t < nthreads; ++t) {
-          sink.force[i] += thread_force_[t][i];
-          sink.torque[i] += thread_torque_[t][i];
-        }
-      };
-      if (every) parallel_for(n, 0, add);
-      else parallel_for(targets.size(), parallel_targets, [&](std::size_t s) { add(targets[s]); });
-    }
-    pair_contacts_ = 0;
-    for (std::size_t c : thread_contacts_) pair_contacts_ += c;
-  };
-
   const CollisionSet* set = context.collision_set;
   if (set != nullptr) {
     // Multi-rate sub-step: only the pairs with a sub-stepped member, listed once per change of the
@@ -360,37 +316,102 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
     const std::size_t first = set->pairs == PairGroup::coarse ? fine_pairs_ : 0;
     const std::size_t last = set->pairs == PairGroup::fine ? fine_pairs_ : member_pairs_.size();
     const std::size_t pairs = last - first;
+    const int nthreads = thread_count(pairs, parallel_pair_threshold);
+    // Thread 0 adds into the sink, every other thread into its own buffers, zeroed over the members
+    // its share of the pairs can touch; after a barrier those are added into the sink thread after
+    // thread, each thread's list split over the threads: the sink's entries are summed in the
+    // order of a serial pass over the threads' buffers, at the cost of the members touched.
+    const auto share = [&](int t) { return std::pair{first + pairs * t / nthreads, first + pairs * (t + 1) / nthreads}; };
+    ThreadTargets& targets = thread_targets_[set->pairs == PairGroup::fine ? 1 : 0];
+    if (nthreads > 1 && (targets.version != set->version || targets.list_build != list.build_count() ||
+                         targets.layout != particles.layout_version() || targets.first != first ||
+                         targets.last != last || targets.threads != nthreads)) {
+      targets = {set->version, list.build_count(), particles.layout_version(), first, last, nthreads, {}};
+      targets.of.resize(std::size_t(nthreads));
+      target_stamp_.resize(n, 0);
+      for (int t = 1; t < nthreads; ++t) {
+        if (++stamp_ == 0) {  // the stamps wrapped: none may look current
+          std::fill(target_stamp_.begin(), target_stamp_.end(), 0);
+          stamp_ = 1;
+        }
+        const auto [begin, end] = share(t);
+        for (std::size_t q = begin; q < end; ++q)
+          for (std::uint32_t i : {member_pairs_[q].i, member_pairs_[q].j})
+            if (set->member[i] && target_stamp_[i] != stamp_) {
+              target_stamp_[i] = stamp_;
+              targets.of[std::size_t(t)].push_back(i);
+            }
+      }
+    }
+    if (nthreads > 1) {
+      thread_force_.resize(nthreads);
+      thread_torque_.resize(nthreads);
+    }
+    thread_contacts_.assign(nthreads, 0);
     with_normal_model(laws.normal, [&](auto model) {
-      accumulate(thread_count(pairs, parallel_pair_threshold), false, set->receivers(),
-                 [&](int t, int nthreads, Vec3* force, Vec3* torque) {
-                   std::size_t contacts = 0;
-                   ContactBatch batch;
-                   const auto add = [&](const ContactBatch::Pair& p, const Vec3& f, const Vec3& t_i, const Vec3& t_j) {
-                     if (set->member[p.i]) {
-                       force[p.i] += f;
-                       torque[p.i] += t_i;
-                     }
-                     if (set->member[p.j]) {
-                       force[p.j] -= f;
-                       torque[p.j] += t_j;
-                     }
-                   };
-                   for (std::size_t q = first + pairs * t / nthreads, end = first + pairs * (t + 1) / nthreads; q < end;
-                        ++q) {
-                     const auto [i, j, k] = member_pairs_[q];
-                     if (!find_contact(i, j, k, batch)) continue;
-                     ++contacts;
-                     if (batch.full()) evaluate(model, batch, add);
-                   }
-                   if (batch.size() > 0) evaluate(model, batch, add);
-                   return contacts;
-                 });
+      parallel_region(nthreads, [&](int t, int) {
+        Vec3* force = sink.force.data();
+        Vec3* torque = sink.torque.data();
+        if (t > 0) {
+          thread_force_[t].resize(n);
+          thread_torque_[t].resize(n);
+          force = thread_force_[t].data();
+          torque = thread_torque_[t].data();
+          for (std::uint32_t i : targets.of[std::size_t(t)]) force[i] = torque[i] = Vec3::Zero();
+        }
+        ContactBatch batch;
+        const auto add = [&](const ContactBatch::Pair& p, const Vec3& f, const Vec3& t_i, const Vec3& t_j) {
+          if (set->member[p.i]) {
+            force[p.i] += f;
+            torque[p.i] += t_i;
+          }
+          if (set->member[p.j]) {
+            force[p.j] -= f;
+            torque[p.j] += t_j;
+          }
+        };
+        std::size_t contacts = 0;
+        const auto [begin, end] = share(t);
+        for (std::size_t q = begin; q < end; ++q) {
+          const auto [i, j, k] = member_pairs_[q];
+          if (!find_contact(i, j, k, batch)) continue;
+          ++contacts;
+          if (batch.full()) evaluate(model, batch, add);
+        }
+        if (batch.size() > 0) evaluate(model, batch, add);
+        thread_contacts_[t] = contacts;
+        for (int source = 1; source < nthreads; ++source) {
+#pragma omp barrier
+          const std::vector<std::uint32_t>& of = targets.of[std::size_t(source)];
+          const Vec3* tf = thread_force_[source].data();
+          const Vec3* tt = thread_torque_[source].data();
+          for (std::size_t s = of.size() * t / nthreads, stop = of.size() * (t + 1) / nthreads; s < stop; ++s) {
+            sink.force[of[s]] += tf[of[s]];
+            sink.torque[of[s]] += tt[of[s]];
+          }
+        }
+      });
     });
   } else {
-    // Every pair, in contiguous chunks of i per thread: the force arrays of neighbouring threads
-    // overlap little.
+    // Every pair, in contiguous chunks of i per thread (the force arrays of neighbouring threads
+    // overlap little); with one thread straight into the sink, otherwise each into its own zeroed
+    // buffers, added into the sink after (Newton's third law holds pair by pair).
+    const int nthreads = thread_count(n, parallel_threshold);
+    if (nthreads > 1) {
+      thread_force_.resize(nthreads);
+      thread_torque_.resize(nthreads);
+    }
+    thread_contacts_.assign(nthreads, 0);
     with_normal_model(laws.normal, [&](auto model) {
-      accumulate(thread_count(n, parallel_threshold), true, {}, [&](int t, int nthreads, Vec3* force, Vec3* torque) {
+      parallel_region(nthreads, [&](int t, int) {
+        Vec3* force = sink.force.data();
+        Vec3* torque = sink.torque.data();
+        if (nthreads > 1) {
+          thread_force_[t].assign(n, Vec3::Zero());
+          thread_torque_[t].assign(n, Vec3::Zero());
+          force = thread_force_[t].data();
+          torque = thread_torque_[t].data();
+        }
         std::size_t contacts = 0;
         ContactBatch batch;
         const auto add = [&](const ContactBatch::Pair& p, const Vec3& f, const Vec3& t_i, const Vec3& t_j) {
@@ -406,10 +427,19 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
             if (batch.full()) evaluate(model, batch, add);
           }
         if (batch.size() > 0) evaluate(model, batch, add);
-        return contacts;
+        thread_contacts_[t] = contacts;
       });
     });
+    if (nthreads > 1)
+      parallel_for(n, 0, [&](std::size_t i) {
+        for (int t = 0; t < nthreads; ++t) {
+          sink.force[i] += thread_force_[t][i];
+          sink.torque[i] += thread_torque_[t][i];
+        }
+      });
   }
+  pair_contacts_ = 0;
+  for (std::size_t c : thread_contacts_) pair_contacts_ += c;
 
   // Particle–wall contacts (serial: few particles touch a wall at once). A contact is looked at
   // from 0.5 r away (below); in multi-rate sub-steps only the members within that band plus the

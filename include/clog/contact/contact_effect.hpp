@@ -3,6 +3,7 @@
 /// The contact effect: adhesive contact forces between all touching particles and between
 /// particles and walls, with per-contact history that survives re-sorting and neighbour rebuilds.
 
+#include <array>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -101,6 +102,19 @@ class ContactEffect final : public Effect {
   // Per-thread force and torque buffers for Newton's third law under OpenMP (allocated once).
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
   std::vector<std::size_t> thread_contacts_;
+  // Multi-rate sub-steps: the members that each thread but the first can touch in its share of
+  // the member pairs, listed once per change of the pairs or their split (one cache per pair
+  // group: two-level sub-steps alternate the fine and the coarse pairs), so that its buffers are
+  // zeroed and added into the sink over those alone.
+  struct ThreadTargets {
+    std::uint64_t version = ~std::uint64_t{0}, list_build = 0, layout = 0;
+    std::size_t first = 0, last = 0;
+    int threads = 0;
+    std::vector<std::vector<std::uint32_t>> of;  // per thread (the first's empty)
+  };
+  std::array<ThreadTargets, 2> thread_targets_;  // [1]: the fine group's pairs
+  std::vector<std::uint32_t> target_stamp_;
+  std::uint32_t stamp_ = 0;
   // Multi-rate sub-steps: the list slots (i, k) with a sub-stepped member, and what they were built for.
   struct MemberPair {
     std::uint32_t i, j, k;  // j = the list's neighbors[k], kept here: one dependent load fewer per visit
