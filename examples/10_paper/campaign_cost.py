@@ -2,8 +2,9 @@
 """What the whole campaign would cost with today's binaries: replays a sample of finished runs.
 
 The manifest's wall times are those of the binaries each run was made with, over many sittings;
-this replays one or more finished runs per class (figure, r_p, Ad) with the given build, one core
-each, and scales each class's total by its sample's today / as-run ratio.
+this replays one or more finished runs per class (the same scene: r_p, Ad, window and options, for
+whichever figures) with the given build, one core each, and scales each class's total by its
+sample's today / as-run ratio (a class without a sample counts as run).
 
   campaign_cost.py --build build [--out docs/results/paper] [--runs ID,ID,...] [--jobs 2]
       [--known ID=CPU_S,...] [--csv campaign_cost.csv]
@@ -11,8 +12,8 @@ each, and scales each class's total by its sample's today / as-run ratio.
 Each replay runs the command in the run's run.log (its first line) into a scratch folder, with
 OMP_NUM_THREADS=1, and is timed by its CPU time (user + system), so that other work on the machine
 does not count; the CSV's header names the machine, the commit and the load. --runs defaults to
-the first finished run of each class; --known adds replays timed by hand (the same command, its
-CPU seconds), so that an hours-long one need not run twice.
+the first finished run of each class (none when --known is given); --known adds replays timed
+before (the same command, its CPU seconds), so that an hours-long one need not run twice.
 """
 import argparse
 import csv
@@ -28,6 +29,11 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
+
+
+def scene(row):
+    """A manifest row's class: its scene and window (the options name what ends it)."""
+    return row["particle_radius_um"], row["adhesion"], row["t_end"], row["options"].split(" --snapshots")[0]
 
 
 def replay(run_id, out, build, scratch):
@@ -58,10 +64,12 @@ def main():
         rows = [r for r in csv.DictReader(f) if r["status"] == "done"]
     classes = defaultdict(list)
     for r in rows:
-        classes[(r["figure"], r["particle_radius_um"], r["adhesion"])].append(r)
+        classes[scene(r)].append(r)
     by_id = {r["run_id"]: r for r in rows}
     known = {k: (float(v), float("nan")) for k, v in (item.split("=") for item in args.known.split(",") if item)}
-    sample = [i for i in args.runs.split(",") if i] or [runs[0]["run_id"] for runs in classes.values()]
+    sample = [i for i in args.runs.split(",") if i]
+    if not sample and not known:
+        sample = [runs[0]["run_id"] for runs in classes.values()]
     for run_id in sample + list(known):
         if run_id not in by_id:
             raise SystemExit(f"campaign_cost: --runs: '{run_id}' is not a finished run of {out / 'manifest.csv'}")
@@ -75,22 +83,23 @@ def main():
     lines, total_as_run, total_today = [], 0.0, 0.0
     for key, runs in sorted(classes.items()):
         as_run = sum(float(r["wall_s"]) for r in runs)
-        ids = [i for i in sample if (by_id[i]["figure"], by_id[i]["particle_radius_um"], by_id[i]["adhesion"]) == key]
+        ids = [i for i in sample if scene(by_id[i]) == key]
         ratio = (sum(timed[i][0] for i in ids) / sum(float(by_id[i]["wall_s"]) for i in ids)) if ids else 1.0
         total_as_run += as_run
         total_today += as_run * ratio
-        lines.append([*key, len(runs), f"{as_run:.0f}", " ".join(ids) or "(none: as run)",
+        figures = " ".join(sorted({f for r in runs for f in r["figure"].split()}))
+        lines.append([figures, *key, len(runs), f"{as_run:.0f}", " ".join(ids) or "(none: as run)",
                       " ".join(f"{float(by_id[i]['wall_s']):.0f}" for i in ids),
                       " ".join(f"{timed[i][0]:.0f}" for i in ids), " ".join(f"{timed[i][1]:.0f}" for i in ids),
                       f"{ratio:.3f}", f"{as_run * ratio:.0f}"])
-    lines.append(["all", "", "", len(rows), f"{total_as_run:.0f}", "", "", "", "", f"{total_today / total_as_run:.3f}",
+    lines.append(["all", "", "", "", "", len(rows), f"{total_as_run:.0f}", "", "", "", "", f"{total_today / total_as_run:.3f}",
                   f"{total_today:.0f}"])
     with open(out / args.csv, "w", newline="") as f:
         f.write(f"# machine={machine}, threads=1 per run, commit={commit}, load={os.getloadavg()[0]:.2f}; "
                 "the campaign's runs by class: their wall time as run, a sample replayed today (CPU s) and the "
                 "class scaled by it\n")
         writer = csv.writer(f)
-        writer.writerow(["figure", "particle_radius_um", "adhesion", "runs", "as_run_s", "sample", "sample_as_run_s",
+        writer.writerow(["figures", "particle_radius_um", "adhesion", "t_end", "options", "runs", "as_run_s", "sample", "sample_as_run_s",
                          "sample_today_cpu_s", "sample_today_wall_s", "ratio", "estimate_today_s"])
         writer.writerows(lines)
     print(f"campaign_cost: {len(rows)} runs, {total_as_run / 3600:.1f} core-hours as run, "
