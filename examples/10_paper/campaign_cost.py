@@ -7,7 +7,7 @@ whichever figures) with the given build, one core each, and scales each class's 
 sample's today / as-run ratio (a class without a sample counts as run).
 
   campaign_cost.py --build build [--out docs/results/paper] [--runs ID,ID,...] [--jobs 2]
-      [--known ID=CPU_S,...] [--csv campaign_cost.csv]
+      [--known ID=CPU_S[/WALL_S],...] [--csv campaign_cost.csv]
 
 Each replay runs the command in the run's run.log (its first line) into a scratch folder, with
 OMP_NUM_THREADS=1, and is timed by its CPU time (user + system), so that other work on the machine
@@ -56,7 +56,7 @@ def main():
     parser.add_argument("--out", default=str(ROOT / "docs" / "results" / "paper"), help="campaign results folder")
     parser.add_argument("--runs", default="", help="run ids to replay (default: one per class)")
     parser.add_argument("--jobs", type=int, default=1, help="replays at once")
-    parser.add_argument("--known", default="", help="ID=CPU_S,...: replays already timed (CPU seconds)")
+    parser.add_argument("--known", default="", help="ID=CPU_S[/WALL_S],...: replays already timed (seconds)")
     parser.add_argument("--csv", default="campaign_cost.csv", help="output CSV, in --out")
     args = parser.parse_args()
     out = Path(args.out)
@@ -66,7 +66,11 @@ def main():
     for r in rows:
         classes[scene(r)].append(r)
     by_id = {r["run_id"]: r for r in rows}
-    known = {k: (float(v), float("nan")) for k, v in (item.split("=") for item in args.known.split(",") if item)}
+    known = {}
+    for item in (i for i in args.known.split(",") if i):
+        run_id, seconds = item.split("=")
+        cpu, _, wall = seconds.partition("/")
+        known[run_id] = (float(cpu), float(wall) if wall else float("nan"))
     sample = [i for i in args.runs.split(",") if i]
     if not sample and not known:
         sample = [runs[0]["run_id"] for runs in classes.values()]
