@@ -99,9 +99,10 @@ def main():
     lines.append(["all", "", "", "", "", len(rows), f"{total_as_run:.0f}", "", "", "", "", f"{total_today / total_as_run:.3f}",
                   f"{total_today:.0f}"])
     with open(out / args.csv, "w", newline="") as f:
+        given = f"; timed before and given with --known: {' '.join(known)}" if known else ""
         f.write(f"# machine={machine}, threads=1 per run, commit={commit}, load={os.getloadavg()[0]:.2f}; "
                 "the campaign's runs by class: their wall time as run, a sample replayed today (CPU s) and the "
-                "class scaled by it\n")
+                f"class scaled by it{given}\n")
         writer = csv.writer(f)
         writer.writerow(["figures", "particle_radius_um", "adhesion", "t_end", "options", "runs", "as_run_s", "sample", "sample_as_run_s",
                          "sample_today_cpu_s", "sample_today_wall_s", "ratio", "estimate_today_s"])
