@@ -141,20 +141,28 @@ void ContactEffect::limit_collision_steps(const StepContext& context, const Part
                                    params_.safety_factor / params_.oscillation_steps);
     return std::min(t.impact / params_.safety_factor, t.oscillation / params_.oscillation_steps);
   };
-  for (const auto& [i, j, k] : member_pairs_) {
+  // Each pair's step in parallel (each list slot appears once: its constants are written by one
+  // thread), then their minima per member in one serial pass.
+  pair_step_.resize(member_pairs_.size());
+  parallel_for(member_pairs_.size(), parallel_pair_threshold, [&](std::size_t q) {
+    const auto [i, j, k] = member_pairs_[q];
+    pair_step_[q] = infinite;
     const Vec3 d = context.domain.displacement(x[i], x[j]);
     const double distance = d.norm(), gap = distance - r[i] - r[j];
     const Vec3 dv = v[i] - v[j];
     const double reach_speed = dv.norm() + w[i].norm() * r[i] + w[j].norm() * r[j];
-    if (!active_[k] && gap > 2.0 * reach_speed * context.dt + 0.02 * (r[i] + r[j])) continue;
+    if (!active_[k] && gap > 2.0 * reach_speed * context.dt + 0.02 * (r[i] + r[j])) return;
     if (!constants_ready_[k]) {
       pair_constants_[k] = contact_constants(combine(mat, r[i], m[i], mat, r[j], m[j]), params_.laws);
       constants_ready_[k] = 1;
     }
     const double speed = active_[k] && distance > 0.0 ? std::abs(dv.dot(d)) / distance : dv.norm();
-    const double step = pair_step(pair_constants_[k], speed);
-    if (set->member[i]) need[i] = std::min(need[i], step);
-    if (set->member[j]) need[j] = std::min(need[j], step);
+    pair_step_[q] = pair_step(pair_constants_[k], speed);
+  });
+  for (std::size_t q = 0; q < member_pairs_.size(); ++q) {
+    const auto [i, j, k] = member_pairs_[q];
+    if (set->member[i]) need[i] = std::min(need[i], pair_step_[q]);
+    if (set->member[j]) need[j] = std::min(need[j], pair_step_[q]);
   }
   // An impact's force reaches the particles in contact with the struck one within the impact:
   // each member takes the shortest need of the members it touches (one contact further), so

@@ -1,6 +1,8 @@
 // Multi-rate particle stepping of Simulation (the rules: clog/core/multi_rate.hpp).
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -29,6 +31,8 @@ void drift_one(ParticleStore& p, const Domain& domain, std::size_t i, double h) 
 
 // members: their kicks and drifts are a few ns each, against ~1-2 us for a parallel region
 constexpr std::size_t parallel_members = 1024;
+// particles: classify's pass over their neighbour-list pairs (tens of ns per particle)
+constexpr std::size_t parallel_classify = 1024;
 
 }  // namespace
 
@@ -121,46 +125,57 @@ void Simulation::classify() {
   speed_.resize(n);
   moving_.resize(n);
   const double vr2 = mr.rest_speed * mr.rest_speed;
-  for (std::size_t i = 0; i < n; ++i) {
+  const int nthreads = std::min(thread_count(n, parallel_classify), 64);
+  parallel_for(n, parallel_classify, [&](std::size_t i) {
     speed_[i] = v[i].norm();
     moving_[i] = !(flags[i] & flag_at_rest) &&
                  (!mr.resting || speed_[i] * speed_[i] >= vr2 || w[i].squaredNorm() * r[i] * r[i] >= vr2);
-  }
+  });
   near_.assign(n, 0);
   struck_.assign(n, 0);
-  double largest_reach = 0.0;
-  if (neighbors_) {
-    const auto offsets = neighbors_->offsets();
-    const auto neighbors = neighbors_->neighbors();
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool free_i = !(flags[i] & (flag_at_rest | flag_collision_step));
-      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const std::uint32_t j = neighbors[k];
-        const double reach = mr.approach_factor * (speed_[i] + speed_[j]) * dt + contact_pad_;
-        largest_reach = std::max(largest_reach, reach);
-        // gap = |d| − r_i − r_j < reach, compared squared (no root per pair)
-        const double touch = r[i] + r[j], limit = touch + reach;
-        const double distance2 = domain_.displacement(x[i], x[j]).squaredNorm();
-        if (distance2 >= limit * limit) continue;
-        const bool free_j = !(flags[j] & (flag_at_rest | flag_collision_step));
-        if (distance2 < touch * touch && (free_i || free_j) && step_ > 0) ++stats_.missed_contacts;
-        near_[i] = near_[j] = 1;
-        if (moving_[i]) struck_[j] = 1;
-        if (moving_[j]) struck_[i] = 1;
+  // The pairs in contiguous ranges of i per thread; a pair marks both its particles, so the marks
+  // are relaxed atomic stores of 1 (plain stores on x86), the counts and the reach per thread.
+  const auto mark = [](std::uint8_t& flag) { std::atomic_ref<std::uint8_t>(flag).store(1, std::memory_order_relaxed); };
+  std::array<double, 64> reach_of{};
+  std::array<std::uint64_t, 64> missed_of{};
+  const auto offsets = neighbors_ ? neighbors_->offsets() : std::span<const std::uint32_t>{};
+  const auto neighbors = neighbors_ ? neighbors_->neighbors() : std::span<const std::uint32_t>{};
+  parallel_region(nthreads, [&](int t, int nt) {
+    double largest = 0.0;
+    std::uint64_t missed = 0;
+    for (std::size_t i = n * t / nt, end = n * (t + 1) / nt; i < end; ++i) {
+      if (neighbors_) {
+        const bool free_i = !(flags[i] & (flag_at_rest | flag_collision_step));
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const std::uint32_t j = neighbors[k];
+          const double reach = mr.approach_factor * (speed_[i] + speed_[j]) * dt + contact_pad_;
+          largest = std::max(largest, reach);
+          // gap = |d| − r_i − r_j < reach, compared squared (no root per pair)
+          const double touch = r[i] + r[j], limit = touch + reach;
+          const double distance2 = domain_.displacement(x[i], x[j]).squaredNorm();
+          if (distance2 >= limit * limit) continue;
+          const bool free_j = !(flags[j] & (flag_at_rest | flag_collision_step));
+          if (distance2 < touch * touch && (free_i || free_j) && step_ > 0) ++missed;
+          mark(near_[i]);
+          mark(near_[j]);
+          if (moving_[i]) mark(struck_[j]);
+          if (moving_[j]) mark(struck_[i]);
+        }
       }
-    }
-  }
-  if (!walls_.empty())
-    for (std::size_t i = 0; i < n; ++i) {
       if (flags[i] & flag_at_rest) continue;
-      const double reach = mr.approach_factor * v[i].norm() * dt + contact_pad_;
+      const double reach = mr.approach_factor * speed_[i] * dt + contact_pad_;
       for (const auto& wall : walls_) {
         const double gap = wall->proximity(x[i], domain_).distance - r[i];
         if (gap >= reach) continue;
-        if (gap < 0.0 && !(flags[i] & flag_collision_step) && step_ > 0) ++stats_.missed_contacts;
-        near_[i] = 1;
+        if (gap < 0.0 && !(flags[i] & flag_collision_step) && step_ > 0) ++missed;
+        mark(near_[i]);
       }
     }
+    reach_of[std::size_t(t)] = largest;
+    missed_of[std::size_t(t)] = missed;
+  });
+  const double largest_reach = *std::max_element(reach_of.begin(), reach_of.end());
+  for (std::uint64_t m : missed_of) stats_.missed_contacts += m;
   if (neighbors_ && largest_reach > neighbors_->skin() && !reach_warned_) {
     fmt::print(stderr,
                "warning: Simulation multi_rate: the about-to-touch reach {:.3g} m exceeds the neighbour skin {:.3g} m; "

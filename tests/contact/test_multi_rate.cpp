@@ -1,6 +1,9 @@
 // Multi-rate particle stepping (clog/core/multi_rate.hpp) against the single-rate reference:
 // binary impacts, free flight under a slow force, and a resting deposit under a rising load.
 #include <cmath>
+#include <limits>
+
+#include <omp.h>
 
 #include <catch2/catch.hpp>
 #include <clog/contact.hpp>
@@ -94,6 +97,42 @@ TEST_CASE("a binary impact rebounds under multi-rate stepping as under single-ra
     CHECK(substeps > 0);
     CHECK(adaptive_substeps < substeps);
   }
+}
+
+namespace {
+
+// A collision-rate effect that writes NaN into one particle's force in the sub-steps (dt > 0).
+class CollisionPoison final : public Effect {
+ public:
+  explicit CollisionPoison(std::uint64_t id) : id_(id) {}
+  std::string name() const override { return "collision poison"; }
+  EffectRate rate() const override { return EffectRate::collision; }
+  void add_forces(const StepContext& c, const ParticleStore& p, ForceSink sink) override {
+    if (c.collision_set == nullptr || c.dt == 0.0) return;
+    for (std::uint32_t i : c.collision_set->receivers())
+      if (p.id()[i] == id_) sink.force[i][2] = std::numeric_limits<double>::quiet_NaN();
+  }
+
+ private:
+  std::uint64_t id_;
+};
+
+}  // namespace
+
+TEST_CASE("a non-finite collision force in a sub-step stops the run naming the effect and the particle") {
+  // Each sub-step's evaluation is checked on its receivers (EffectScheduler, check_finite): the
+  // diagnostic names the collision-rate effect and the particle, not only the non-finite position
+  // that would follow.
+  const ContactParams cp{.particles = silica(1e-3), .walls = silica(1e-3), .laws = {}, .max_impact_speed = 1.0};
+  const ContactEffect probe(cp);
+  Simulation sim(Domain(Vec3(-20e-6, -10e-6, -10e-6), Vec3(20e-6, 10e-6, 10e-6), {false, false, false}),
+                 params_for(probe, {true, false, true}, 0.0));
+  sim.add_effect<ContactEffect>(cp);
+  sim.add_effect<CollisionPoison>(1);
+  sim.add_particle({.position = Vec3(-1.5 * rp, 0, 0), .velocity = Vec3(0.5, 0, 0), .radius = rp, .density = rho});
+  sim.add_particle({.position = Vec3(1.5 * rp, 0, 0), .velocity = Vec3(-0.5, 0, 0), .radius = rp, .density = rho});
+  CHECK_THROWS_WITH(sim.run_until(4e-6), Catch::Contains("collision poison: non-finite force") &&
+                                             Catch::Contains("id 1"));
 }
 
 TEST_CASE("free flight under a slow force is one velocity-Verlet step of the particle step") {
@@ -232,26 +271,38 @@ TEST_CASE("multi-rate settings are checked") {
 }
 
 TEST_CASE("the contact forces on a collision set are those of the full pair loop") {
-  // A dense lattice of 2197 touching particles with random velocities and spins: evaluated on a
-  // collision set (every third particle; > 4096 list slots, so the threaded path runs when
-  // OMP_NUM_THREADS > 1), each member must receive exactly the force and torque the full loop
-  // gives it (the same pairs, summed in another order: 1e-12 of the largest force).
+  // A dense lattice of touching particles with random velocities and spins around a cylinder
+  // (a fiber along z, the lattice's sites inside it left out): evaluated on a collision set (every
+  // third particle; > 4096 list slots, so the threaded path runs when OMP_NUM_THREADS > 1, where
+  // thread 0 takes the wall contacts beside its pairs), each member must receive exactly the force
+  // and torque the full loop gives it (the same pairs and walls, summed in another order: 1e-12 of
+  // the largest force).
   const int m = 13;
   const double spacing = 1.98 * rp;
   const Domain d(Vec3::Zero(), Vec3::Constant(m * spacing), {true, true, true});
   ParticleStore p;
   p.enable(OptionalField::torque);
   Rng rng(7);
+  const Vec3 axis_point = Vec3::Constant(0.5 * m * spacing);
+  const double fiber_radius = 2.97 * rp;  // the nearest sites outside, 2 spacings from the axis, overlap it by 0.01 r_p
+  std::size_t touching_the_fiber = 0;
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k)
-        p.add({.position = spacing * Vec3(i + 0.5, j + 0.5, k + 0.5),
+      for (int k = 0; k < m; ++k) {
+        const Vec3 x = spacing * Vec3(i + 0.5, j + 0.5, k + 0.5);
+        const double from_axis = std::hypot(x[0] - axis_point[0], x[1] - axis_point[1]);
+        if (from_axis < fiber_radius + 0.5 * rp) continue;
+        touching_the_fiber += from_axis < fiber_radius + rp;
+        p.add({.position = x,
                .velocity = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 1e-2,
                .angular_velocity = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 1e4,
                .radius = rp, .density = rho});
+      }
+  REQUIRE(touching_the_fiber > 0);
   NeighborList list(0.5 * rp);
   list.build(p, d);
-  const std::vector<std::shared_ptr<const Wall>> walls;
+  const std::vector<std::shared_ptr<const Wall>> walls{
+      std::make_shared<CylinderWall>(axis_point, Vec3(0, 0, 1), fiber_radius)};
   const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 1.0};
   ContactEffect full_loop(cp), on_set(cp);
   const std::size_t n = p.size();
@@ -408,6 +459,60 @@ TEST_CASE("two-level sub-steps converge to the resolved impact on a settled laye
   }
   CHECK(deviation[1] < 0.25 * rearrangement);
   CHECK(deviation[1] * 4 < deviation[0]);
+}
+
+TEST_CASE("multi-rate stepping of a dense pile goes the same on one thread and on two") {
+  // From 1 024 particles classify, and from 512 member pairs the sub-step plan and the contact
+  // sets, run threaded: a 12 x 12 x 8 lattice of adhered particles (1 056 outside a cylinder
+  // wall), 5 % of them launched at up to 0.3 m/s into the others, stepped 60 particle steps with
+  // resting and two-level sub-steps on one thread and on two. The decisions (who collides, rests,
+  // is struck; the sub-step counts) must be the same, and the positions the same to round-off (the
+  // contact sums are added in another order on two threads: 1e-9 r_p). A thread's range of
+  // classify shifted by one particle is caught.
+  auto run = [](int threads) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 1.0};
+    const ContactEffect probe(cp);
+    const double spacing = 1.98 * rp;
+    SimulationParams p = params_for(probe, {true, true, true, true}, 1.0);  // at rest once slow
+    p.multi_rate.rest_speed = 2e-2;
+    Simulation sim(Domain(Vec3::Zero(), Vec3(12 * spacing, 12 * spacing, 8 * spacing), {true, true, true}), p);
+    sim.add_wall(std::make_unique<CylinderWall>(Vec3(6 * spacing, 6 * spacing, 0), Vec3(0, 0, 1), 2.97 * rp));
+    sim.add_effect<ContactEffect>(cp);
+    Rng rng(11);
+    for (int i = 0; i < 12; ++i)
+      for (int j = 0; j < 12; ++j)
+        for (int k = 0; k < 8; ++k) {
+          const Vec3 x = spacing * Vec3(i + 0.5, j + 0.5, k + 0.5);
+          if (std::hypot(x[0] - 6 * spacing, x[1] - 6 * spacing) < 3.47 * rp) continue;  // inside the fiber
+          const bool striker = rng.uniform(0, 1) < 0.05;
+          sim.add_particle({.position = x,
+                            .velocity = striker ? Vec3(Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 0.3)
+                                                : Vec3(Vec3::Zero()),
+                            .radius = rp, .density = rho});
+        }
+    for (int s = 0; s < 60; ++s) sim.step();
+    omp_set_num_threads(saved);
+    std::vector<Vec3> x(sim.particles().size());
+    for (std::size_t i = 0; i < x.size(); ++i) x[sim.particles().id()[i]] = sim.particles().position()[i];
+    return std::pair{sim.multi_rate_stats(), x};
+  };
+  const auto [one, x1] = run(1);
+  const auto [two, x2] = run(2);
+  INFO("one thread: " << describe(one) << "\ntwo threads: " << describe(two));
+  REQUIRE(x1.size() > 1024);
+  CHECK(one.rested > 0);
+  CHECK(one.woken_struck > 0);
+  CHECK(one.two_level_steps > 0);
+  CHECK(two.colliding == one.colliding);
+  CHECK(two.resting == one.resting);
+  CHECK(two.rested == one.rested);
+  CHECK(two.woken_struck == one.woken_struck);
+  CHECK(two.substeps == one.substeps);
+  CHECK(two.collision_substeps == one.collision_substeps);
+  CHECK(two.missed_contacts == one.missed_contacts);
+  CHECK(largest_difference(x1, x2) < 1e-9 * rp);
 }
 
 TEST_CASE("the time steps are chosen from the registered effects: contact for Δt_c, the slow ones for Δt_p") {

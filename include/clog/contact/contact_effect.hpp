@@ -122,6 +122,7 @@ class ContactEffect final : public Effect {
   std::vector<MemberPair> member_pairs_;
   std::size_t fine_pairs_ = 0;  // two-level sub-steps: member_pairs_[0, fine_pairs_) have a fine member
   std::vector<double> spread_;  // limit_collision_steps: per slot, the shorter need of the pair's members
+  std::vector<double> pair_step_;  // limit_collision_steps: per member pair, the sub-step it needs
   std::uint64_t member_version_ = ~std::uint64_t{0}, member_list_build_ = ~std::uint64_t{0},
                 member_layout_ = ~std::uint64_t{0};
   // Multi-rate sub-steps: the members near enough a wall to touch it within the particle step
