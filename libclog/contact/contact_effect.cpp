@@ -177,17 +177,21 @@ void ContactEffect::limit_collision_steps(const StepContext& context, const Part
     need[j] = std::min(need[j], spread_[k]);
   }
   const auto id = particles.id();
-  for (std::uint32_t i : set->members)
+  const bool gaps = context.wall_gaps.size() == particles.size();
+  for (std::uint32_t i : set->members) {
+    const double reach_speed = v[i].norm() + w[i].norm() * r[i];
+    const double reach = 2.0 * reach_speed * context.dt + 0.02 * r[i];
+    if (gaps && context.wall_gaps[i] > reach) continue;  // far from every wall
     for (std::size_t wi = 0; wi < context.walls.size(); ++wi) {
       const WallProximity p = context.walls[wi]->proximity(x[i], context.domain);
-      const double reach_speed = v[i].norm() + w[i].norm() * r[i];
-      if (p.distance - r[i] > 2.0 * reach_speed * context.dt + 0.02 * r[i]) continue;
+      if (p.distance - r[i] > reach) continue;
       const ContactConstants c =
           contact_constants(combine(mat, r[i], m[i], params_.walls, p.surface_radius, infinite), params_.laws);
       const bool touching = wall_state_.count(id[i] * max_walls + wi) > 0;
       const double speed = touching ? std::abs(v[i].dot(p.normal)) : v[i].norm();
       need[i] = std::min(need[i], pair_step(c, speed));
     }
+  }
 }
 
 void ContactEffect::refresh_member_pairs(const CollisionSet& set, const NeighborList& list,
@@ -463,12 +467,18 @@ void ContactEffect::add_forces(const StepContext& context, const ParticleStore& 
         particles.layout_version() != wall_candidates_layout_) {
       wall_candidates_.clear();
       const double skin = context.neighbors->skin();
-      for (std::uint32_t i : set->members)
+      const bool gaps = context.wall_gaps.size() == particles.size();  // found by the stepper: no wall asked
+      for (std::uint32_t i : set->members) {
+        if (gaps) {
+          if (context.wall_gaps[i] <= 0.5 * r[i] + skin) wall_candidates_.push_back(i);
+          continue;
+        }
         for (const auto& wall : context.walls)
           if (wall->proximity(x[i], context.domain).distance - r[i] <= 0.5 * r[i] + skin) {
             wall_candidates_.push_back(i);
             break;
           }
+      }
       wall_candidates_step_ = context.step;
       wall_candidates_version_ = set->version;
       wall_candidates_layout_ = particles.layout_version();

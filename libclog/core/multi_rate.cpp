@@ -63,7 +63,7 @@ void Simulation::compute_fast_forces(const CollisionSet& set, double t, std::uin
                                      ForceSink sink) {
   for (std::uint32_t i : set.receivers()) sink.force[i] = sink.torque[i] = Vec3::Zero();
   if (set.members.empty()) return;
-  const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, t, dt, step, &set};
+  const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, t, dt, step, &set, wall_gap_};
   const bool torque = particles_.has(OptionalField::torque);
   effects_.add_forces(EffectRate::collision, context, particles_, {sink.force, torque ? sink.torque : std::span<Vec3>{}},
                       timers_);
@@ -133,6 +133,7 @@ void Simulation::classify() {
   });
   near_.assign(n, 0);
   struck_.assign(n, 0);
+  wall_gap_.resize(walls_.empty() ? 0 : n);
   // The pairs in contiguous ranges of i per thread; a pair marks both its particles, so the marks
   // are relaxed atomic stores of 1 (plain stores on x86), the counts and the reach per thread.
   const auto mark = [](std::uint8_t& flag) { std::atomic_ref<std::uint8_t>(flag).store(1, std::memory_order_relaxed); };
@@ -162,14 +163,19 @@ void Simulation::classify() {
           if (moving_[j]) mark(struck_[i]);
         }
       }
-      if (flags[i] & flag_at_rest) continue;
+      if (walls_.empty()) continue;
+      // Every particle's least gap to the walls (a woken one joins the sub-steps below), for the
+      // wall contacts' candidates and the sub-step plan (StepContext::wall_gaps).
+      double least = std::numeric_limits<double>::infinity();
       const double reach = mr.approach_factor * speed_[i] * dt + contact_pad_;
       for (const auto& wall : walls_) {
         const double gap = wall->proximity(x[i], domain_).distance - r[i];
-        if (gap >= reach) continue;
+        least = std::min(least, gap);
+        if (gap >= reach || (flags[i] & flag_at_rest)) continue;
         if (gap < 0.0 && !(flags[i] & flag_collision_step) && step_ > 0) ++missed;
         mark(near_[i]);
       }
+      wall_gap_[i] = least;
     }
     reach_of[std::size_t(t)] = largest;
     missed_of[std::size_t(t)] = missed;
@@ -282,7 +288,7 @@ Simulation::SubstepPlan Simulation::plan_substeps(double dt) {
   if (!params_.multi_rate.adaptive_collision_step || members_.empty()) return plan;
   ScopedTimer timer(timers_, timer_classify_);
   const CollisionSet set{members_, member_, member_version_};
-  const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, time_, dt, step_, &set};
+  const StepContext context{domain_, neighbors_ ? &*neighbors_ : nullptr, walls_, time_, dt, step_, &set, wall_gap_};
   need_.resize(particles_.size());
   for (std::uint32_t i : members_) need_[i] = std::numeric_limits<double>::infinity();
   for (std::size_t e = 0; e < effects_.size(); ++e)

@@ -333,6 +333,52 @@ TEST_CASE("the contact forces on a collision set are those of the full pair loop
   std::size_t touched = 0;  // non-members receive nothing
   for (std::size_t i = 0; i < n; ++i) touched += !member[i] && f_set[i] != Vec3::Zero();
   CHECK(touched == 0);
+
+  // With the walls' gaps given (StepContext::wall_gaps, as multi-rate stepping finds them once per
+  // particle step) the wall candidates and the sub-step needs come from them instead of asking the
+  // walls: the same forces and needs, bit for bit.
+  std::vector<double> gaps(n);
+  for (std::size_t i = 0; i < n; ++i) gaps[i] = walls[0]->proximity(p.position()[i], d).distance - p.radius()[i];
+  const StepContext with_gaps{d, &list, walls, 0.0, 1e-7, 0, &set, gaps};
+  const StepContext without_gaps{d, &list, walls, 0.0, 1e-7, 0, &set};
+  ContactEffect gapped(cp);
+  std::vector<Vec3> f_gaps(n, Vec3::Zero()), t_gaps(n, Vec3::Zero());
+  gapped.add_forces({d, &list, walls, 0.0, 0.0, 0, &set, gaps}, p, {f_gaps, t_gaps});
+  CHECK(f_gaps == f_set);
+  CHECK(t_gaps == t_set);
+  const double unlimited = std::numeric_limits<double>::infinity();
+  std::vector<double> need_with(n, unlimited), need_without(n, unlimited);
+  gapped.limit_collision_steps(with_gaps, p, need_with);
+  on_set.limit_collision_steps(without_gaps, p, need_without);
+  CHECK(need_with == need_without);
+}
+
+TEST_CASE("a particle approaching a wall alone takes its sub-step from the wall, with or without the gaps given") {
+  // One sphere 0.1 r_p from a fiber, moving at 1 m/s towards it, no other particle near: its need
+  // comes from the wall alone (the Hertz time at 1 m/s over safety_factor, or the neck's range),
+  // and the walls' gaps given by the stepper (StepContext::wall_gaps) must not skip it.
+  const Domain d(Vec3::Zero(), Vec3::Constant(40 * rp), {true, true, false});
+  ParticleStore p;
+  p.enable(OptionalField::torque);
+  const Vec3 axis_point(20 * rp, 20 * rp, 0);
+  p.add({.position = axis_point + Vec3(4.1 * rp, 0, 20 * rp), .velocity = Vec3(-1, 0, 0), .radius = rp, .density = rho});
+  NeighborList list(0.5 * rp);
+  list.build(p, d);
+  const std::vector<std::shared_ptr<const Wall>> walls{std::make_shared<CylinderWall>(axis_point, Vec3(0, 0, 1), 3 * rp)};
+  const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 1.0};
+  const std::vector<std::uint32_t> members{0};
+  const std::vector<std::uint8_t> member{1};
+  const CollisionSet set{members, member, 1};
+  const std::vector<double> gaps{walls[0]->proximity(p.position()[0], d).distance - rp};
+  const double unlimited = std::numeric_limits<double>::infinity();
+  std::vector<double> need_with(1, unlimited), need_without(1, unlimited);
+  ContactEffect a(cp), b(cp);
+  a.limit_collision_steps({d, &list, walls, 0.0, 1e-7, 0, &set, gaps}, p, need_with);
+  b.limit_collision_steps({d, &list, walls, 0.0, 1e-7, 0, &set}, p, need_without);
+  INFO("gap " << gaps[0] / rp << " r_p; need " << need_with[0] << " s with the gaps, " << need_without[0] << " s without");
+  CHECK(gaps[0] == Approx(0.1 * rp).epsilon(1e-9));
+  CHECK(std::isfinite(need_without[0]));
+  CHECK(need_with[0] == need_without[0]);
 }
 
 TEST_CASE("the adaptive sub-step of a contact rolling at a steady overlap follows its normal speed") {

@@ -56,6 +56,10 @@ struct StepContext {
   std::uint64_t step;  ///< index of the particle step being completed
   /// Null in single-rate stepping, and for particle-rate effects: every particle is evaluated.
   const CollisionSet* collision_set = nullptr;
+  /// Multi-rate stepping: per particle, its least gap to the walls (distance − radius, m) at the
+  /// particle step's start, found once there for every particle (empty: not known; an effect
+  /// then asks the walls itself). A lower bound of each wall's gap, for skipping far particles.
+  std::span<const double> wall_gaps = {};
 };
 
 /// The rate at which multi-rate stepping evaluates an effect (DESIGN.md, "One coupled step"):

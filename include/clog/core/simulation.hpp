@@ -194,6 +194,7 @@ class Simulation {
   std::vector<std::uint32_t> members_, joined_;
   std::vector<std::uint8_t> member_, joined_flag_, near_, struck_, moving_;
   std::vector<double> speed_;  // classify: |v| per particle
+  std::vector<double> wall_gap_;  // classify: per particle, the least distance − r to the walls (StepContext::wall_gaps)
   std::uint64_t member_version_ = 0;  // + 0: the members, + 1: those that joined, + 2: the two levels
   std::vector<double> need_;          // per particle: the sub-step it needs (members only)
   std::vector<std::uint8_t> fine_;    // per particle: in the fine group of a two-level step
