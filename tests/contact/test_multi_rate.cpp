@@ -273,8 +273,8 @@ TEST_CASE("multi-rate settings are checked") {
 TEST_CASE("the contact forces on a collision set are those of the full pair loop") {
   // A dense lattice of touching particles with random velocities and spins around a cylinder
   // (a fiber along z, the lattice's sites inside it left out): evaluated on a collision set (every
-  // third particle; > 4096 list slots, so the threaded path runs when OMP_NUM_THREADS > 1, where
-  // thread 0 takes the wall contacts beside its pairs), each member must receive exactly the force
+  // third particle; > 4096 list slots, so the threaded path runs when OMP_NUM_THREADS > 1; the
+  // fiber's contacts from the set's wall candidates), each member must receive exactly the force
   // and torque the full loop gives it (the same pairs and walls, summed in another order: 1e-12 of
   // the largest force).
   const int m = 13;
