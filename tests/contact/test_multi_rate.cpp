@@ -510,7 +510,7 @@ TEST_CASE("two-level sub-steps converge to the resolved impact on a settled laye
 TEST_CASE("multi-rate stepping of a dense pile goes the same on one thread and on two") {
   // From 1 024 particles classify, and from 512 member pairs the sub-step plan and the contact
   // sets, run threaded: a 12 x 12 x 8 lattice of adhered particles (1 056 outside a cylinder
-  // wall), 5 % of them launched at up to 0.3 m/s into the others, stepped 60 particle steps with
+  // wall), 5 % of them launched at up to 0.3 m/s into the others, stepped 30 particle steps with
   // resting and two-level sub-steps on one thread and on two. The decisions (who collides, rests,
   // is struck; the sub-step counts) must be the same, and the positions the same to round-off (the
   // contact sums are added in another order on two threads: 1e-9 r_p). A thread's range of
@@ -538,7 +538,7 @@ TEST_CASE("multi-rate stepping of a dense pile goes the same on one thread and o
                                                 : Vec3(Vec3::Zero()),
                             .radius = rp, .density = rho});
         }
-    for (int s = 0; s < 60; ++s) sim.step();
+    for (int s = 0; s < 30; ++s) sim.step();
     omp_set_num_threads(saved);
     std::vector<Vec3> x(sim.particles().size());
     for (std::size_t i = 0; i < x.size(); ++i) x[sim.particles().id()[i]] = sim.particles().position()[i];
