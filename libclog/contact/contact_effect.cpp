@@ -176,6 +176,7 @@ void ContactEffect::limit_collision_steps(const StepContext& context, const Part
     need[i] = std::min(need[i], spread_[k]);
     need[j] = std::min(need[j], spread_[k]);
   }
+  if (context.walls.empty()) return;
   const auto id = particles.id();
   const bool gaps = context.wall_gaps.size() == particles.size();
   for (std::uint32_t i : set->members) {
