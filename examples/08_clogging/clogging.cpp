@@ -42,7 +42,7 @@
 //        [--particle-radius 1] [--adhesion-parameter AD] [--snapshots N,N,...] [--kernel-width 3]
 //        [--one-way] [--explain-permeability] [--checkpoint-every 10] [--overwrite]
 //        [--stepping multi-rate] [--fluid-step 0.05] [--particle-step N] [--collision-step two-level]
-//        [--oscillation-steps 20] [--rest-speed 1e-3] [--rest-force 0.05]
+//        [--oscillation-steps 20] [--rest-speed 1e-3] [--rest-force 0.05] [--rest-net-force 0.5]
 // =================================================================================================
 
 #include <algorithm>
@@ -104,7 +104,8 @@ struct Parameters {
   bool two_level_substeps = true;             // --collision-step two-level: impacts apart from the settled contacts
   double oscillation_steps = 20.0;            // --oscillation-steps: adaptive sub-steps per contact oscillation period
   double rest_speed_in_U0 = 1e-3;             // multi-rate: a calm particle is slower than this × U0
-  double rest_force_in_stokes = 0.05;         // multi-rate: and carries less than this × 6π μ r_p U0
+  double rest_force_in_stokes = 0.05;         // multi-rate: a resting one wakes when its load changes by this × 6π μ r_p U0
+  double rest_net_force_in_stokes = 0.5;      // multi-rate: a calm particle's net force is below this × 6π μ r_p U0
   double clog_window_tilde = 10.0;            // clogged: nothing through the gap for this long (t~)
   std::vector<int> snapshots;                 // N_dep at which to save the deposit and the gas (Figs. 6, 9)
   int stop_at_deposit = 0;                    // --stop-at-deposit: end the run once N_dep reaches it (0: never)
@@ -158,7 +159,8 @@ Parameters parse(int argc, char** argv, bool& help) {
       .choices({"two-level", "adaptive", "fixed"});
   cli.add("--oscillation-steps", p.oscillation_steps, "adaptive: sub-steps per oscillation period of a contact").range(4.0, 1000.0);
   cli.add("--rest-speed", p.rest_speed_in_U0, "multi-rate: a calm particle is slower than this, in U0").range(1e-8, 0.1);
-  cli.add("--rest-force", p.rest_force_in_stokes, "multi-rate: and carries less than this, in 6 pi mu r_p U0").range(1e-6, 10.0);
+  cli.add("--rest-force", p.rest_force_in_stokes, "multi-rate: a resting particle wakes when its load changes by this, in 6 pi mu r_p U0").range(1e-6, 10.0);
+  cli.add("--rest-net-force", p.rest_net_force_in_stokes, "multi-rate: and a calm one carries a net force below this, in 6 pi mu r_p U0 (0: --rest-force)").range(0.0, 10.0);
   cli.add("--clog-window", p.clog_window_tilde, "clogged: nothing through the gap for this long, in r_f / U0").range(0.1, 1e4);
   cli.add("--kernel-width", p.kernel_in_rp, "deposition kernel half-width, in r_p").range(1.0, 10.0);
   cli.flag("--one-way", p.two_way, "the particles do not act on the gas", false);
@@ -209,7 +211,7 @@ std::string run_identity(const Parameters& p) {
   return fmt::format("r_p = {} m, kappa_q = {}, gamma = {} J/m2, phi = {}, h = {} r_p, kernel = {} r_p, fiber_x = {} r_p, "
                      "coulomb_refresh = {}, coulomb_method = {}, coulomb_images = {}, max_substeps = {}, two_way = {}, "
                      "clog_window = {}, seed = {}, stepping = {}, particle_step = {}, fluid_step = {}, adaptive = {}, "
-                     "rest = {} U0 {} F_St{}{}{}{}{}{}{}",
+                     "rest = {} U0 {} F_St{}{}{}{}{}{}{}{}",
                      p.rp, p.kappa_q, p.surface_energy, p.volume_fraction, p.grid_spacing_in_rp, p.kernel_in_rp,
                      p.fiber_x_in_rp, p.coulomb_refresh, p.coulomb_method, p.coulomb_images, p.max_substeps, p.two_way,
                      p.clog_window_tilde, p.seed, p.stepping, p.particle_step_in_collision, p.fluid_step_tilde,
@@ -233,7 +235,10 @@ std::string run_identity(const Parameters& p) {
                          : fmt::format(", drag_resample_distance = {} r_p", p.drag_resample_distance),
                      // And the gas solves' coarse space (interpolating since the eighteenth session),
                      // whose solutions agree to the tolerance.
-                     p.gas_coarse_space == "interpolating" ? std::string() : ", gas_coarse_space = " + p.gas_coarse_space);
+                     p.gas_coarse_space == "interpolating" ? std::string() : ", gas_coarse_space = " + p.gas_coarse_space,
+                     // And the rest test's net force (0.5 since the twenty-first session; before, --rest-force).
+                     p.rest_net_force_in_stokes == 0.5 ? std::string()
+                         : fmt::format(", rest_net_force = {} F_St", p.rest_net_force_in_stokes));
 }
 
 int main(int argc, char** argv) try {
@@ -291,7 +296,8 @@ int main(int argc, char** argv) try {
     stepping.multi_rate = {.enabled = true, .adaptive_collision_step = par.adaptive_collision_step,
                            .two_level_substeps = par.two_level_substeps,
                            .rest_speed = par.rest_speed_in_U0 * par.U0,
-                           .rest_force = par.rest_force_in_stokes * stokes_drag};
+                           .rest_force = par.rest_force_in_stokes * stokes_drag,
+                           .rest_net_force = par.rest_net_force_in_stokes * stokes_drag};
   }
   Simulation sim(domain, stepping);
   sim.add_wall(fiber);

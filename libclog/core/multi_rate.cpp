@@ -83,7 +83,8 @@ void Simulation::rest_calm_particles() {
   const auto Fc = particles_.collision_force();
   const auto Mc = particles_.collision_torque();
   const bool torque = particles_.has(OptionalField::torque);
-  const double vr2 = mr.rest_speed * mr.rest_speed, fr2 = mr.rest_force * mr.rest_force;
+  const double net_force = mr.rest_net_force > 0.0 ? mr.rest_net_force : mr.rest_force;
+  const double vr2 = mr.rest_speed * mr.rest_speed, fr2 = net_force * net_force;
   for (std::uint32_t i : members_) {
     // Touching: some contact acts on it (a contact with exactly zero force is not met in practice).
     const bool touching = Fc[i] != Vec3::Zero();

@@ -32,6 +32,7 @@ Simulation::Simulation(const Domain& domain, const SimulationParams& params)
   if (mr.resting) {
     require_positive("Simulation multi_rate", "rest_speed", mr.rest_speed);
     require_positive("Simulation multi_rate", "rest_force", mr.rest_force);
+    require_non_negative("Simulation multi_rate", "rest_net_force", mr.rest_net_force);
     if (mr.rest_steps < 1) throw_out_of_range("Simulation multi_rate", "rest_steps", mr.rest_steps, ">= 1");
     if (mr.check_every < 0) throw_out_of_range("Simulation multi_rate", "check_every", mr.check_every, ">= 0");
   }

@@ -45,13 +45,14 @@ struct Scheme {
 };
 
 // Δt_c from the contact's own stable step; Δt_p = 200 Δt_c under multi-rate stepping.
-SimulationParams params_for(const ContactEffect& probe, Scheme scheme, double rest_force) {
+SimulationParams params_for(const ContactEffect& probe, Scheme scheme, double rest_force, double rest_net_force = 0.0) {
   const double dc = probe.collision_time(rp, rho) / probe.params().safety_factor;
   SimulationParams p{.time_step = dc, .neighbor_skin = 0.5 * rp, .sort_every_builds = 0};
   if (scheme.multi_rate) {
     p.time_step = 200 * dc;
     p.multi_rate = {.enabled = true, .collision_step = dc, .adaptive_collision_step = scheme.adaptive,
-                    .two_level_substeps = scheme.two_level, .resting = scheme.resting, .rest_speed = 1e-5, .rest_force = rest_force};
+                    .two_level_substeps = scheme.two_level, .resting = scheme.resting, .rest_speed = 1e-5, .rest_force = rest_force,
+                    .rest_net_force = rest_net_force};
   }
   return p;
 }
@@ -168,12 +169,15 @@ TEST_CASE("a resting deposit under a rising load wakes and compacts as the resol
   // adhesive snap-in the stack compresses further as the load grows. Under multi-rate stepping
   // the particles come to rest, are woken each time their load has changed by rest_force, and
   // settle again; the compression by the load (from 10 % of the run to its end) must follow the
-  // resolved run. Tolerance: the compression that rest_force leaves unfollowed, rest_force / k_N
-  // with k_N ≈ 20 N/m at the JKR equilibrium (ContactEffect::collision_time's stiffness), plus
-  // 2 % of the compression.
+  // resolved run. Tolerance: the compression left unfollowed, F / k_N with k_N ≈ 20 N/m at the JKR
+  // equilibrium (ContactEffect::collision_time's stiffness) and F the larger of rest_force (the
+  // load change that wakes) and rest_net_force (a particle rests that far off its equilibrium),
+  // plus 2 % of the compression; with the rest test's net force at rest_force and at ten times it
+  // (example 08's ratio; here the speed test binds, and both rest alike).
   // The load changes by rest_force in ~10 particle steps, so that the particles can rest between
   // wakes; it reaches 2e-8 N, near the pull-off force F_C, after 0.2 ms.
   const double rest_force = 1e-10;
+  const double rest_net_force = GENERATE(1e-10, 1e-9);
   const Vec3 rate(0, 0, -1e-4);  // N/s
   const double t_end = 2e-4;
   double top[2], squeeze[2];
@@ -183,7 +187,7 @@ TEST_CASE("a resting deposit under a rising load wakes and compacts as the resol
     const ContactParams cp{.particles = silica(12e-3), .walls = silica(12e-3), .laws = {}, .max_impact_speed = 0.4};
     const ContactEffect probe(cp);
     Simulation sim(Domain(Vec3(-10e-6, -10e-6, 0), Vec3(10e-6, 10e-6, 20e-6), {true, true, false}),
-                   params_for(probe, {mr, true}, rest_force));
+                   params_for(probe, {mr, true}, rest_force, rest_net_force));
     sim.add_wall(std::make_unique<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1)));
     sim.add_effect<ContactEffect>(cp);
     sim.add_effect<RisingLoad>(rate);
@@ -211,11 +215,11 @@ TEST_CASE("a resting deposit under a rising load wakes and compacts as the resol
       colliding_share = double(colliding) / double(3 * steps);
     }
   }
-  INFO("top of the stack: " << top[0] << " m (resolved), " << top[1] << " m (multi-rate); compression by the load "
+  INFO("rest_net_force " << rest_net_force << " N; top of the stack: " << top[0] << " m (resolved), " << top[1] << " m (multi-rate); compression by the load "
                             << squeeze[0] << " m (resolved), " << squeeze[1] << " m (multi-rate); rested " << rested
                             << ", woken " << woken << ", share of particle steps sub-stepped " << colliding_share);
   REQUIRE(squeeze[0] > 0.0);
-  CHECK(std::abs(squeeze[1] - squeeze[0]) < rest_force / 20.0 + 0.02 * squeeze[0]);
+  CHECK(std::abs(squeeze[1] - squeeze[0]) < std::max(rest_force, rest_net_force) / 20.0 + 0.02 * squeeze[0]);
   CHECK(rested > 0);
   CHECK(woken > 0);
   CHECK(missed == 0);
@@ -268,6 +272,9 @@ TEST_CASE("multi-rate settings are checked") {
   SimulationParams reach = p;
   reach.multi_rate.approach_factor = 0.5;
   CHECK_THROWS_WITH(Simulation(d, reach), Catch::Contains("approach_factor"));
+  SimulationParams net_force = p;
+  net_force.multi_rate.rest_net_force = -1e-12;
+  CHECK_THROWS_WITH(Simulation(d, net_force), Catch::Contains("rest_net_force = -1e-12"));
 }
 
 TEST_CASE("the contact forces on a collision set are those of the full pair loop") {

@@ -22,8 +22,13 @@
 ///    g < approach_factor · (|v_i| + |v_j|) · Δt_p + contact_pad, or i holds a contact. The
 ///    neighbour list's skin must exceed the largest such reach (checked).
 ///  - *Rest*: a colliding particle that touches something, moves slower than rest_speed (|v| and
-///    |ω| r) and carries a net force below rest_force (|F| and |M|/r), for rest_steps particle steps
-///    in a row, comes to rest: v = ω = 0, and its slow load (F, M) at that moment is recorded.
+///    |ω| r) and carries a net force below rest_net_force (|F| and |M|/r; by default rest_force),
+///    for rest_steps particle steps in a row, comes to rest: v = ω = 0, and its slow load (F, M)
+///    at that moment is recorded. The net force of a settled particle swings with its contacts'
+///    oscillation, by m ω v at a velocity amplitude v (ω = 2π / the contact's period): a
+///    tolerance far below m ω rest_speed keeps particles sub-stepped that the speed test lets
+///    rest, while a sustained net force F is already bounded by the speed test, which it would
+///    fail after m rest_speed / F of acceleration.
 ///  - *Wake*: a resting particle wakes when (a) it is struck: a neighbour that is not at rest and
 ///    moves faster than rest_speed is within reach of it; (b) its load changes: its slow force
 ///    differs from the recorded load by more than rest_force (or its torque by rest_force · r); or
@@ -80,7 +85,9 @@ struct MultiRateParams {
   /// Let calm particles in contact rest (false: every particle is integrated, free or colliding).
   bool resting = true;
   double rest_speed = 0.0;  ///< m/s; required (> 0) when resting
-  double rest_force = 0.0;  ///< N; required (> 0) when resting
+  double rest_force = 0.0;  ///< N; the load change that wakes a resting particle; required (> 0) when resting
+  /// N; the net force (contacts and slow forces) a calm particle may carry and rest (>= 0; 0: rest_force)
+  double rest_net_force = 0.0;
   int rest_steps = 5;       ///< calm particle steps in a row before a particle rests (>= 1)
   int check_every = 1000;   ///< particle steps between periodic wakes of each resting particle (0: never)
 };
