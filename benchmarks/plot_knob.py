@@ -1,11 +1,20 @@
 """knob_<option>.csv and .png from the continuations of run_knob.sh: per value of the knob the
-continuation's cost and how far k/k0 strays from the reference value's."""
+continuation's cost, how far k/k0 strays from the reference value's, and (where the shared state
+has a particle frame) how the cake's creep over the window differs from the reference's."""
 import argparse
 import csv
+import math
 import os
 import re
+import sys
+from pathlib import Path
 
 from plot_common import plt, save
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+from clog_vtk import read_series  # noqa: E402
+
+NOT_FREE = (1 << 3) | (1 << 4)  # ParticleFlag flag_at_rest | flag_collision_step (particle_store.hpp)
 
 
 def series(path, t_start):
@@ -43,6 +52,20 @@ def log_figures(path):
             "particle_substeps": float(particle.group(1)) if particle else 0.0}
 
 
+def last_frame(folder):
+    """The last particle frame of a run folder (its particles.pvd), or None."""
+    pvd = Path(folder) / "particles.pvd"
+    return read_series(pvd)[-1][1] if pvd.exists() else None
+
+
+def creep(start, end, cake):
+    """Per particle id of `cake`: its displacement from frame `start` to frame `end`, in r_p."""
+    r_p = sum(start["radius"]) / len(start["radius"])
+    x0 = dict(zip(start["id"], start["position"]))
+    x1 = dict(zip(end["id"], end["position"]))
+    return {i: tuple((x1[i][c] - x0[i][c]) / r_p for c in range(3)) for i in cake if i in x1}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     for name in ("--runs", "--option", "--values", "--header", "--csv", "--png"):
@@ -51,6 +74,18 @@ def main():
     a = ap.parse_args()
     values = a.values.split()
     ref = series(os.path.join(a.runs, f"{a.option}_{values[0]}", "series.csv"), a.t_start)
+    # The cake's creep under the flow (what the rest rule may freeze): the particles in contact or
+    # at rest at the start (not free), present at every continuation's end; each one's
+    # displacement over the window, its median along the flow (x), and its rms difference from
+    # the reference's. Absent when the shared state has no particle frame.
+    start = last_frame(os.path.join(a.runs, f"state_t{a.t_start:g}"))
+    ends = {v: last_frame(os.path.join(a.runs, f"{a.option}_{v}")) for v in values}
+    moves = {}
+    if start is not None and all(e is not None for e in ends.values()):
+        cake = {i for i, f in zip(start["id"], start["flags"]) if f & NOT_FREE}
+        for e in ends.values():
+            cake &= set(e["id"])
+        moves = {v: creep(start, ends[v], cake) for v in values}
     rows = []
     for value in values:
         s = series(os.path.join(a.runs, f"{a.option}_{value}", "series.csv"), a.t_start)
@@ -67,6 +102,12 @@ def main():
                      "max_rel_dev_k": f"{max(dev):.3g}", "mean_rel_dev_k": f"{sum(dev) / len(dev):.3g}",
                      "k_over_k0_end": f"{s[-1]['k_over_k0']:.6f}", "deposited_end": int(s[-1]["deposited"]),
                      "passed_constriction_end": int(s[-1]["passed_constriction"]), "fluid_steps": len(s)})
+        if moves:
+            d, d_ref = moves[value], moves[values[0]]
+            along = sorted(m[0] for m in d.values())
+            rows[-1]["cake_particles"] = len(d)
+            rows[-1]["cake_creep_median_x_rp"] = f"{along[len(along) // 2]:.4g}"
+            rows[-1]["cake_creep_rms_dev_rp"] = f"{math.sqrt(sum(sum((d[i][c] - d_ref[i][c]) ** 2 for c in range(3)) for i in d) / len(d)):.3g}"
     with open(a.csv, "w", newline="") as f:
         f.write(f"# {a.header}, t_start={a.t_start}, reference {a.option}={values[0]}\n")
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
@@ -77,7 +118,7 @@ def main():
         numeric = True
     except ValueError:  # a choice (e.g. --collision-step): the values side by side
         x, numeric = list(range(len(rows))), False
-    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    fig, ax = plt.subplots(1, 3 if moves else 2, figsize=(13.5 if moves else 9, 3.6))
     ax[0].plot(x[1:], [max(float(r["max_rel_dev_k"]), 1e-16) for r in rows[1:]], "o-", label="largest")
     ax[0].plot(x[1:], [max(float(r["mean_rel_dev_k"]), 1e-16) for r in rows[1:]], "s--", label="mean")
     ax[0].set_ylabel(f"|k/k0 - k/k0({a.option} {values[0]})| / k/k0")
@@ -90,7 +131,15 @@ def main():
     ax[1].plot(x, [float(r["drag_s"]) for r in rows], "d-", label="drag")
     ax[1].set_ylabel("wall time, s (one thread)")
     ax[1].set_title("cost of the continuation", fontsize=10)
-    for axis, log_y in ((ax[0], True), (ax[1], False)):
+    panels = [(ax[0], True), (ax[1], False)]
+    if moves:
+        ax[2].plot(x[1:], [max(float(r["cake_creep_rms_dev_rp"]), 1e-16) for r in rows[1:]], "o-",
+                   label="rms difference from the reference")
+        ax[2].plot(x, [abs(float(r["cake_creep_median_x_rp"])) for r in rows], "s--", label="|median creep along x|")
+        ax[2].set_ylabel("r_p")
+        ax[2].set_title(f"the cake's {rows[0]['cake_particles']} particles' displacement", fontsize=10)
+        panels.append((ax[2], True))
+    for axis, log_y in panels:
         if numeric and min(x) > 0 and max(x) / min(x) > 20:
             axis.set_xscale("log")
         if not numeric:

@@ -226,6 +226,41 @@ TEST_CASE("a resting deposit under a rising load wakes and compacts as the resol
   CHECK(colliding_share < 1.0);
 }
 
+TEST_CASE("a particle oscillating on its contact rests only when its net-force tolerance exceeds the swing m omega v") {
+  // A particle adhered to a plane wall, started at the JKR zero-load overlap (δ = (2/3) 6^{1/3} δ_C)
+  // with a normal speed v0 half the rest speed, oscillates on the contact with velocity amplitude
+  // v0 and net-force amplitude m ω v0 (ω = √(k/m), k = 1.8 F_C / (6^{1/3} δ_C); weakly damped at
+  // e = 0.99): the speed test passes at every step. With rest_net_force = 3 m ω v0 it rests after
+  // the rest_steps calm steps; with 0.03 m ω v0 only once the damping has shrunk the swing below
+  // that, many steps later (multi_rate.hpp, "Rest"), but within the 400 steps run.
+  Material m = silica(12e-3);
+  m.restitution = 0.99;
+  const ContactParams cp{.particles = m, .walls = m, .laws = {}, .max_impact_speed = 0.4};
+  const ContactEffect probe(cp);
+  const double mass = 4.0 / 3.0 * pi * rp * rp * rp * rho;
+  const ContactConstants c = contact_constants(combine(m, rp, mass, m, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()), cp.laws);
+  const double omega = std::sqrt(1.8 * c.pull_off_force / (cbrt6 * c.critical_overlap) / c.mass);
+  const double v0 = 0.5e-5;  // params_for's rest_speed is 1e-5 m/s
+  int rest_step[2] = {0, 0};
+  for (int tight : {0, 1}) {
+    const double net_force = (tight ? 0.03 : 3.0) * mass * omega * v0;
+    Simulation sim(Domain(Vec3(-10e-6, -10e-6, 0), Vec3(10e-6, 10e-6, 20e-6), {true, true, false}),
+                   params_for(probe, {true, true}, 1e-11, net_force));
+    sim.add_wall(std::make_unique<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1)));
+    sim.add_effect<ContactEffect>(cp);
+    const double overlap = 2.0 / 3.0 * cbrt6 * c.critical_overlap;
+    sim.add_particle({.position = Vec3(0, 0, rp - overlap), .velocity = Vec3(0, 0, v0), .radius = rp, .density = rho});
+    for (int step = 1; step <= 400 && rest_step[tight] == 0; ++step) {
+      sim.step();
+      if (sim.multi_rate_stats().rested > 0) rest_step[tight] = step;
+    }
+  }
+  INFO("omega = " << omega << " rad/s, period " << 2 * pi / omega << " s, particle step " << params_for(probe, {true, true}, 1e-11).time_step
+                  << " s; rested at particle step " << rest_step[0] << " (3 m omega v0), " << rest_step[1] << " (0.03 m omega v0)");
+  CHECK(rest_step[0] == 5);  // rest_steps calm steps from the first
+  CHECK(rest_step[1] > 10 * rest_step[0]);  // measured: 193 (params_for's rest_force alone would rest it at 5)
+}
+
 TEST_CASE("a resting particle struck by another wakes, and the impact goes as in the resolved run") {
   // A particle settles on a plane wall and comes to rest; a second one falls onto it at 0.2 m/s
   // along the wall normal. The struck one must wake before the contact forms (its neighbour is
