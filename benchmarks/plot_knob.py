@@ -71,6 +71,7 @@ def main():
     for name in ("--runs", "--option", "--values", "--header", "--csv", "--png"):
         ap.add_argument(name, required=True)
     ap.add_argument("--t-start", type=float, required=True)
+    ap.add_argument("--state", help="the shared state's folder (its last particle frame starts the creep)")
     a = ap.parse_args()
     values = a.values.split()
     ref = series(os.path.join(a.runs, f"{a.option}_{values[0]}", "series.csv"), a.t_start)
@@ -78,7 +79,7 @@ def main():
     # at rest at the start (not free), present at every continuation's end; each one's
     # displacement over the window, its median along the flow (x), and its rms difference from
     # the reference's. Absent when the shared state has no particle frame.
-    start = last_frame(os.path.join(a.runs, f"state_t{a.t_start:g}"))
+    start = last_frame(a.state) if a.state else None
     ends = {v: last_frame(os.path.join(a.runs, f"{a.option}_{v}")) for v in values}
     moves = {}
     if start is not None and all(e is not None for e in ends.values()):

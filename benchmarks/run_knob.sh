@@ -80,7 +80,7 @@ for value in $values; do
   touch "$run/done"
 done
 py=$(bash "$src_dir/scripts/python.sh")
-"$py" "$bench_dir/plot_knob.py" --runs "$runs" --option "$name" --t-start "$t_start" --values "$values" \
+"$py" "$bench_dir/plot_knob.py" --runs "$runs" --option "$name" --t-start "$t_start" --state "$base" --values "$values" \
   --header "machine=$machine, threads=1, commit=$(commit_id), load=$(load_average 3)" \
   --csv "$out/knob_$name.csv" --png "$out/knob_$name.png"
 cat "$out/knob_$name.csv"

@@ -160,7 +160,7 @@ Parameters parse(int argc, char** argv, bool& help) {
   cli.add("--oscillation-steps", p.oscillation_steps, "adaptive: sub-steps per oscillation period of a contact").range(4.0, 1000.0);
   cli.add("--rest-speed", p.rest_speed_in_U0, "multi-rate: a calm particle is slower than this, in U0").range(1e-8, 0.1);
   cli.add("--rest-force", p.rest_force_in_stokes, "multi-rate: a resting particle wakes when its load changes by this, in 6 pi mu r_p U0").range(1e-6, 10.0);
-  cli.add("--rest-net-force", p.rest_net_force_in_stokes, "multi-rate: and a calm one carries a net force below this, in 6 pi mu r_p U0 (0: --rest-force)").range(0.0, 10.0);
+  cli.add("--rest-net-force", p.rest_net_force_in_stokes, "multi-rate: a calm particle's net force is below this, in 6 pi mu r_p U0 (0: --rest-force)").range(0.0, 10.0);
   cli.add("--clog-window", p.clog_window_tilde, "clogged: nothing through the gap for this long, in r_f / U0").range(0.1, 1e4);
   cli.add("--kernel-width", p.kernel_in_rp, "deposition kernel half-width, in r_p").range(1.0, 10.0);
   cli.flag("--one-way", p.two_way, "the particles do not act on the gas", false);
